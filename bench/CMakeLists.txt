@@ -1,0 +1,1 @@
+# Benchmarks: Google Benchmark executables and timing CLIs (never run by ctest).

@@ -1,0 +1,10 @@
+# The `isopeel` executable. A thin layer: parsing options and printing, the work is in the
+# libraries.
+add_executable(isopeel
+  src/main.cpp
+  src/demo_command.cpp
+)
+isopeel_target_defaults(isopeel)
+target_compile_definitions(isopeel PRIVATE ISOPEEL_VERSION="${PROJECT_VERSION}")
+target_link_libraries(isopeel PRIVATE isopeel::verify CLI11::CLI11)
+install(TARGETS isopeel RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,47 @@
+/// \file main.cpp
+/// The `isopeel` executable: one CLI11 app, one subcommand per file.
+
+#include <isopeel/verify/errors.hpp>
+
+#include <exception>
+#include <iostream>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+
+#ifndef ISOPEEL_VERSION
+#error "ISOPEEL_VERSION must be defined by the build"
+#endif
+
+int main(int argc, char** argv) {
+  using namespace isopeel::cli;
+  CLI::App app{
+      "isopeel — PEEL surface reconstruction (Dey, Li, Ramos, Wenger, SGP 2009) and topology "
+      "checks for meshes with boundary"};
+  app.set_version_flag("--version", std::string("isopeel ") + ISOPEEL_VERSION);
+  app.require_subcommand(1);
+  app.footer("Exit status: 0 ok, 1 a check failed, 2 bad input or usage.");
+
+  CommandContext context;
+  add_demo_command(app, context);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadInput;
+  } catch (const isopeel::InputError& e) {
+    std::cerr << "isopeel: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "isopeel: internal error: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  return context.exit_status;
+}

@@ -1,0 +1,1 @@
+# Properties of the paper's propositions and theorems (RapidCheck + GoogleTest).
