@@ -12,8 +12,9 @@ namespace isopeel::cli {
 
 void add_demo_command(CLI::App& app, CommandContext& context) {
   auto* cmd = app.add_subcommand(
-      "demo", "Sample a Möbius band and a sphere with three holes, reconstruct each with PEEL, "
-              "verify each output against the surface's known topology");
+      "demo",
+      "Sample a Möbius band and a sphere with three holes, reconstruct each with PEEL, "
+      "verify each output against the surface's known topology");
   auto output_dir = std::make_shared<std::string>("isopeel-demo");
   cmd->add_option("--output-dir", *output_dir, "folder for the output meshes")
       ->capture_default_str();

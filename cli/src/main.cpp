@@ -1,10 +1,10 @@
 /// \file main.cpp
 /// The `isopeel` executable: one CLI11 app, one subcommand per file.
 
-#include <isopeel/verify/errors.hpp>
-
 #include <exception>
 #include <iostream>
+
+#include <isopeel/verify/errors.hpp>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"

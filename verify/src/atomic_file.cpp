@@ -1,11 +1,11 @@
-#include <isopeel/verify/atomic_file.hpp>
-#include <isopeel/verify/errors.hpp>
-
 #include <atomic>
 #include <string>
 #include <system_error>
 
 #include <unistd.h>
+
+#include <isopeel/verify/atomic_file.hpp>
+#include <isopeel/verify/errors.hpp>
 
 namespace isopeel {
 

@@ -1,12 +1,12 @@
-#include <isopeel/verify/atomic_file.hpp>
-#include <isopeel/verify/errors.hpp>
-
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include <isopeel/verify/atomic_file.hpp>
+#include <isopeel/verify/errors.hpp>
 
 namespace fs = std::filesystem;
 
@@ -56,6 +56,7 @@ TEST(AtomicFile, FailedWriteKeepsOldFile) {
 }
 
 TEST(AtomicFile, MissingFolderIsInputError) {
-  EXPECT_THROW(isopeel::write_atomically("/nonexistent-isopeel-dir/out.off", [](const fs::path&) {}),
-               isopeel::InputError);
+  EXPECT_THROW(
+      isopeel::write_atomically("/nonexistent-isopeel-dir/out.off", [](const fs::path&) {}),
+      isopeel::InputError);
 }
