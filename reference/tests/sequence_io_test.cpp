@@ -1,0 +1,194 @@
+/// \file sequence_io_test.cpp
+/// The peel-sequence file: round trip, points hash, and every malformation rejected with a
+/// message that names the file and the problem.
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <isopeel/reference/sequence_io.hpp>
+#include <isopeel/verify/errors.hpp>
+
+namespace isopeel::reference {
+namespace {
+
+PeelSequence two_step_sequence() {
+  PeelSequence s;
+  s.point_count = 6;
+  s.points_hash = "fnv1a64:0000000000000000";
+  s.alpha = 0.1 + 0.2;  // 0.30000000000000004: needs 17 significant digits to round-trip
+  s.order = "top-down";
+  s.steps.push_back({TetKey{0, 1, 2, 3}, EdgeKey{0, 3}, 3.0});
+  s.steps.push_back({TetKey{1, 2, 3, 5}, EdgeKey{2, 5}});  // no dihedral recorded
+  return s;
+}
+
+// The message of the InputError that parse_sequence throws on `text` ("" if none).
+std::string parse_error(const std::string& text) {
+  try {
+    (void)parse_sequence(text, "seq.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A valid file with one substitution applied to its text.
+std::string tampered(const std::string& from, const std::string& to) {
+  std::string text = format_sequence(two_step_sequence());
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+TEST(SequenceIo, RoundTripIsExact) {
+  const PeelSequence s = two_step_sequence();
+  const PeelSequence r = parse_sequence(format_sequence(s), "seq.json");
+  EXPECT_EQ(r.point_count, s.point_count);
+  EXPECT_EQ(r.points_hash, s.points_hash);
+  EXPECT_EQ(r.alpha, s.alpha);  // bit-exact: the writer prints the shortest round-trip decimal
+  EXPECT_EQ(r.order, s.order);
+  ASSERT_EQ(r.steps.size(), 2U);
+  EXPECT_EQ(r.steps[0].tet, s.steps[0].tet);
+  EXPECT_EQ(r.steps[0].edge, s.steps[0].edge);
+  EXPECT_EQ(r.steps[0].dihedral, 3.0);
+  EXPECT_EQ(r.steps[1].edge, (EdgeKey{2, 5}));
+  EXPECT_TRUE(std::isnan(r.steps[1].dihedral));  // absent stays absent
+}
+
+TEST(SequenceIo, AlphaRoundTripsBitExactForRandomDoubles) {
+  // Random doubles over many binades: the independent oracle is bit equality of the value.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> exponent(-30.0, 30.0);
+  std::uniform_real_distribution<double> mantissa(1.0, 2.0);
+  PeelSequence s = two_step_sequence();
+  for (int i = 0; i < 500; ++i) {
+    s.alpha = std::ldexp(mantissa(rng), static_cast<int>(exponent(rng)));
+    EXPECT_EQ(parse_sequence(format_sequence(s), "seq.json").alpha, s.alpha);
+  }
+}
+
+TEST(SequenceIo, FileRoundTripThroughWriteSequence) {
+  const auto dir = std::filesystem::temp_directory_path() / "isopeel_sequence_io_test";
+  std::filesystem::create_directories(dir);
+  const auto path = dir / "s.json";
+  write_sequence(path, two_step_sequence());
+  EXPECT_EQ(read_sequence(path).steps.size(), 2U);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SequenceIo, PointsHashIsFnv1aOfTheBytes) {
+  // Independent value: FNV-1a 64 of the 8 zero bytes of the count 0 (offset basis, then 8×
+  // (xor 0, multiply by the prime)), computed by hand with the published constants.
+  std::uint64_t h = 14695981039346656037ULL;
+  for (int i = 0; i < 8; ++i) h *= 1099511628211ULL;
+  char expected[32];
+  std::snprintf(expected, sizeof expected, "fnv1a64:%016llx", static_cast<unsigned long long>(h));
+  EXPECT_EQ(points_hash({}), expected);
+  // Any change of one coordinate bit changes the hash (FNV-1a is injective per byte step).
+  const std::vector<Point3> p{{0.0, 1.0, 2.0}, {3.0, 4.0, 5.0}};
+  auto q = p;
+  q[1][2] = std::nextafter(5.0, 6.0);
+  EXPECT_NE(points_hash(p), points_hash(q));
+  q = p;
+  q[0][0] = -0.0;  // same value, different bytes: documented as a different hash
+  EXPECT_NE(points_hash(p), points_hash(q));
+  EXPECT_EQ(points_hash(p), points_hash(p));
+}
+
+TEST(SequenceIo, CheckSequencePointsRejectsOtherPoints) {
+  const std::vector<Point3> p{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}, {2, 0, 1}};
+  PeelSequence s = two_step_sequence();
+  s.points_hash = points_hash(p);
+  EXPECT_NO_THROW(check_sequence_points(s, p, "seq.json"));
+  auto moved = p;
+  moved[4][0] = 1.5;
+  try {
+    check_sequence_points(s, moved, "seq.json");
+    ADD_FAILURE() << "hash mismatch not detected";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("seq.json: points_hash"), std::string::npos) << e.what();
+  }
+  moved.pop_back();
+  try {
+    check_sequence_points(s, moved, "seq.json");
+    ADD_FAILURE() << "count mismatch not detected";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("for 6 points, the point file has 5"), std::string::npos)
+        << e.what();
+  }
+}
+
+// Each malformation and the words its message must contain (source: the parser's contract in
+// sequence_io.hpp). Every message starts with the file name.
+struct Malformed {
+  std::string name;
+  std::string text;
+  std::string message;
+};
+
+TEST(SequenceIo, MalformedFilesAreRejectedWithTheRightMessage) {
+  const std::vector<Malformed> cases = {
+      {"not json", "{\"format\": ", "not valid JSON"},
+      {"not an object", "[1, 2]", "must be a JSON object"},
+      {"wrong format", tampered("isopeel-peel-sequence", "other-format"),
+       "\"format\" is \"other-format\""},
+      {"wrong version", tampered("\"version\": 1", "\"version\": 2"),
+       "\"version\" is 2, this isopeel reads version 1"},
+      {"missing key", tampered("\"order\": \"top-down\",", ""), "missing key \"order\""},
+      {"unknown key", tampered("\"order\"", "\"colour\": 1, \"order\""), "unknown key \"colour\""},
+      {"alpha negative", tampered("\"alpha\": 0.30000000000000004", "\"alpha\": -1"),
+       "\"alpha\" is -1"},
+      {"alpha string", tampered("\"alpha\": 0.30000000000000004", "\"alpha\": \"x\""),
+       "\"alpha\" is \"x\""},
+      {"tet of 3", tampered("[0,1,2,3]", "[0,1,2]"), "steps[0]: tet must be an array of 4"},
+      {"tet repeated id", tampered("[0,1,2,3]", "[0,1,1,3]"),
+       "steps[0]: tet [0,1,1,3] does not have 4 distinct vertex ids"},
+      {"tet unsorted", tampered("[0,1,2,3]", "[1,0,2,3]"),
+       "steps[0]: tet [1,0,2,3] is not sorted ascending"},
+      {"tet negative id", tampered("[0,1,2,3]", "[-1,1,2,3]"), "is not a vertex id"},
+      {"tet id out of range", tampered("[1,2,3,5]", "[1,2,3,6]"),
+       "steps[1]: tet [1,2,3,6]: vertex id 6 is out of range (point_count 6)"},
+      {"edge not in tet", tampered("\"edge\": [0,3]", "\"edge\": [0,4]"),
+       "steps[0]: edge [0,4] is not an edge of tet [0,1,2,3]"},
+      {"edge degenerate", tampered("\"edge\": [0,3]", "\"edge\": [3,3]"),
+       "steps[0]: edge [3,3] does not have 2 distinct vertex ids"},
+      {"edge unsorted", tampered("\"edge\": [0,3]", "\"edge\": [3,0]"),
+       "steps[0]: edge [3,0] is not sorted ascending"},
+      {"step missing edge", tampered(", \"edge\": [0,3]", ""), "steps[0]: missing key \"edge\""},
+      {"dihedral out of range", tampered("\"dihedral\": 3.0", "\"dihedral\": 4.0"),
+       "steps[0]: \"dihedral\" is 4.0"},
+      {"steps not array",
+       "{\"format\": \"isopeel-peel-sequence\", \"version\": 1, \"point_count\": 4, "
+       "\"points_hash\": \"\", \"alpha\": 1, \"order\": \"\", \"steps\": 3}",
+       "\"steps\" must be an array"},
+  };
+  for (const auto& c : cases) {
+    const std::string message = parse_error(c.text);
+    EXPECT_EQ(message.rfind("seq.json: ", 0), 0U) << c.name << ": " << message;
+    EXPECT_NE(message.find(c.message), std::string::npos)
+        << c.name << ": got \"" << message << "\"";
+    EXPECT_EQ(message.find('\n'), std::string::npos) << c.name << ": not one line";
+  }
+}
+
+TEST(SequenceIo, MissingFileIsInputError) {
+  EXPECT_THROW((void)read_sequence("/nonexistent/isopeel/seq.json"), InputError);
+}
+
+TEST(SequenceIo, WriterRefusesAnInconsistentStep) {
+  PeelSequence s = two_step_sequence();
+  s.steps[0].edge = EdgeKey{0, 5};  // not an edge of [0,1,2,3]
+  EXPECT_THROW((void)format_sequence(s), std::invalid_argument);
+  s = two_step_sequence();
+  s.alpha = std::numeric_limits<double>::infinity();
+  EXPECT_THROW((void)format_sequence(s), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace isopeel::reference
