@@ -1,0 +1,75 @@
+/// \file builtin_reconstructors.cpp
+/// The in-process reconstructors: PEEL (ours) and CGAL's two, each at its defaults.
+
+#include <chrono>
+#include <exception>
+#include <utility>
+
+#include <isopeel/reference/advancing_front.hpp>
+#include <isopeel/reference/scale_space.hpp>
+
+#include "external_reconstructor.hpp"
+#include "peel_reconstruction.hpp"
+#include "reconstructor.hpp"
+
+namespace isopeel::cli::audit {
+
+namespace {
+
+using Function = std::function<verify::TriangleComplex(const std::vector<Point3>&)>;
+
+class BuiltinReconstructor final : public Reconstructor {
+ public:
+  BuiltinReconstructor(std::string name, Function function)
+      : name_(std::move(name)), function_(std::move(function)) {}
+
+  [[nodiscard]] const std::string& name() const override { return name_; }
+
+  [[nodiscard]] RunOutput run(const std::vector<Point3>& points,
+                              const std::filesystem::path& /*work_dir*/,
+                              const ProcessLimits& limits) const override {
+    RunOutput out;
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      out.complex = function_(points);
+    } catch (const std::exception& e) {
+      out.failure = Failure::Crash;
+      out.detail = std::string("exception: ") + e.what();
+    }
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (limits.timeout_seconds > 0 && out.seconds > limits.timeout_seconds) {
+      out.failure = Failure::Timeout;
+      out.detail = "in-process run took longer than the timeout (not interrupted)";
+      out.complex.reset();
+    }
+    return out;
+  }
+
+ private:
+  std::string name_;
+  Function function_;
+};
+
+}  // namespace
+
+const std::vector<std::string>& builtin_reconstructor_names() {
+  static const std::vector<std::string> names{"peel", "afsr", "scale-space"};
+  return names;
+}
+
+std::unique_ptr<Reconstructor> make_reconstructor(const std::string& spec) {
+  if (spec == "peel") {
+    return std::make_unique<BuiltinReconstructor>(spec, peel_reconstruction);
+  }
+  if (spec == "afsr") {
+    return std::make_unique<BuiltinReconstructor>(
+        spec, [](const std::vector<Point3>& p) { return reference::advancing_front(p).complex; });
+  }
+  if (spec == "scale-space") {
+    return std::make_unique<BuiltinReconstructor>(
+        spec, [](const std::vector<Point3>& p) { return reference::scale_space(p).complex; });
+  }
+  return make_external_reconstructor(spec);
+}
+
+}  // namespace isopeel::cli::audit

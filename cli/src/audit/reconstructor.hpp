@@ -1,0 +1,59 @@
+#pragma once
+/// \file reconstructor.hpp
+/// A surface reconstructor as the audit sees it: points in, a triangle complex (or a
+/// failure) out. Built-in ones run in-process; external ones are commands (external.hpp).
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <isopeel/verify/complex.hpp>
+
+#include "case_result.hpp"
+#include "process.hpp"
+
+namespace isopeel::cli::audit {
+
+/// What one run produced. When `complex` is set, `failure` is None and the verdict is still
+/// to be made against the truth (verdict.hpp).
+struct RunOutput {
+  Failure failure = Failure::None;  ///< None, Crash, Timeout, NoOutput or UnreadableOutput
+  std::string detail;
+  double seconds = 0.0;  ///< wall time of the reconstruction (external: of the process)
+  std::optional<verify::TriangleComplex> complex;
+};
+
+/// A reconstructor. Implementations are immutable and run() is called from several threads.
+class Reconstructor {
+ public:
+  virtual ~Reconstructor() = default;
+  /// The name in reports: "peel", "afsr", "scale-space", or an external command template.
+  [[nodiscard]] virtual const std::string& name() const = 0;
+  /// Reconstructs `points`. `work_dir` is an empty folder owned by this run (external
+  /// reconstructors put their files there). Never throws for the reconstructor's own
+  /// misbehaviour: that is a RunOutput failure.
+  [[nodiscard]] virtual RunOutput run(const std::vector<Point3>& points,
+                                      const std::filesystem::path& work_dir,
+                                      const ProcessLimits& limits) const = 0;
+};
+
+/// The names of the built-in reconstructors: "peel" (reference::peel on the α-complex at the
+/// paper's default α = 6 × largest nearest-neighbour distance, top-down order), "afsr"
+/// (reference::advancing_front, CGAL's defaults) and "scale-space" (reference::scale_space,
+/// CGAL's defaults, advancing-front mesher).
+[[nodiscard]] const std::vector<std::string>& builtin_reconstructor_names();
+
+/// A built-in reconstructor by name, or an external one when `spec` is not a built-in name
+/// (then it must be a command template, command_template.hpp).
+/// Built-ins run in the calling thread: a C++ exception is reported as Failure::Crash with
+/// its message; they cannot be interrupted, so the timeout is applied after the fact (a run
+/// longer than limits.timeout_seconds is reported as Failure::Timeout with its real time),
+/// and RLIMIT_AS/RLIMIT_CPU do not apply to them (they would limit the whole audit). To get a
+/// hard timeout for PEEL, audit it as an external command: `isopeel peel {in} -o {out}`.
+/// \throws InputError for a template that does not parse.
+[[nodiscard]] std::unique_ptr<Reconstructor> make_reconstructor(const std::string& spec);
+
+}  // namespace isopeel::cli::audit
