@@ -1,0 +1,102 @@
+#pragma once
+/// \file flatness.hpp
+/// Dihedral angles of tetrahedra and their ε-flatness type (paper §3.3), and whether each
+/// peel of a sequence was top-down. The one dihedral-angle formula of isopeel: PEEL's
+/// top-down rule (peel.hpp) and the sequence checks both call `dihedral_angle`.
+
+#include <array>
+#include <cstddef>
+#include <numbers>
+#include <vector>
+
+#include <isopeel/reference/peel_sequence.hpp>
+#include <isopeel/verify/complex.hpp>
+
+namespace isopeel::reference {
+
+/// Interior dihedral angle, in [0, π], of tetrahedron pqrs at its edge pq: the angle between
+/// the half-planes bounded by line pq that contain r and s. With e = q − p, u = r − p,
+/// v = s − p, n1 = e × u, n2 = e × v (the perpendiculars of r and s to the edge, turned by
+/// 90° about e, which keeps their angle):  angle = atan2(|n1 × n2|, n1 · n2).
+/// atan2 of (sin, cos) is accurate at every angle, including near 0 and π where acos of a
+/// normalised dot product loses half the digits. Example: the regular tetrahedron gives
+/// acos(1/3) ≈ 70.53° at every edge. Returns 0 for a degenerate (zero-area) configuration.
+/// Complexity: O(1).
+[[nodiscard]] double dihedral_angle(const Point3& p, const Point3& q, const Point3& r,
+                                    const Point3& s);
+
+/// The six interior dihedral angles of `tet` at its edges in the order of edges_of(tet).
+/// \pre every id of `tet` is < positions.size().
+[[nodiscard]] std::array<double, 6> dihedral_angles(const std::vector<Point3>& positions,
+                                                    const TetKey& tet);
+
+/// The interior dihedral angle of `tet` at `edge`. \pre is_edge_of(tet, edge).
+[[nodiscard]] double dihedral_angle_at(const std::vector<Point3>& positions, const TetKey& tet,
+                                       const EdgeKey& edge);
+
+/// The ε-flat configurations of §3.3. An ε-flat tet has every dihedral angle either
+/// π − O(ε) ("large") or O(ε) ("small"):
+/// - TwoTwoFlat: two large angles at two opposite (vertex-disjoint) edges, four small — the
+///   four vertices are nearly coplanar in convex position, the large edges are the diagonals
+///   (a sliver).
+/// - OneThreeFlat: three large angles at the three edges of one vertex v, three small at the
+///   edges of the opposite triangle τ, and v projects orthogonally into the interior of τ
+///   (v nearly on τ; the paper's "vertex which subtends a solid angle close to 2π").
+/// - NotFlat: anything else (some angle neither large nor small, or another pattern).
+enum class Flatness { TwoTwoFlat, OneThreeFlat, NotFlat };
+
+/// The threshold that makes O(ε) concrete: an angle is large iff ≥ π − θ, small iff ≤ θ.
+/// Default θ = 30°: the paper's O(ε) has no explicit constant. Any θ < 70.5° keeps a regular
+/// tet NotFlat; θ = 30° is generous for the slivers of C_α(P) in Theorem 3's window (their
+/// flat angles are within a few degrees of 0 and π; measured values in docs/sequences.md)
+/// and still far from the angles of well-shaped tets. \pre 0 < threshold < π/2.
+struct FlatnessOptions {
+  double threshold = std::numbers::pi / 6.0;  ///< θ in radians
+};
+
+/// One tet's angles and type.
+struct TetFlatness {
+  TetKey tet{};
+  std::array<double, 6> dihedral{};  ///< in the order of edges_of(tet)
+  std::array<bool, 6> large{};       ///< dihedral[i] ≥ π − θ
+  Flatness type = Flatness::NotFlat;
+};
+
+/// Classifies `tet` as above. \pre ids < positions.size(). Complexity: O(1).
+[[nodiscard]] TetFlatness classify_tet(const std::vector<Point3>& positions, const TetKey& tet,
+                                       const FlatnessOptions& options = {});
+
+/// Whether peeling `tet` at `edge` is top-down (§3.3): its dihedral angle at `edge` is large
+/// (≥ π − θ). Defined for any tet; for a 2-2-flat one it means one of its two diagonals.
+[[nodiscard]] bool is_top_down(const std::vector<Point3>& positions, const TetKey& tet,
+                               const EdgeKey& edge, const FlatnessOptions& options = {});
+
+/// Types of a set of tets (e.g. the tets of C_α(P)), with per-type counts.
+struct FlatnessReport {
+  std::vector<TetFlatness> tets;  ///< in the order given
+  std::size_t two_two_flat = 0;
+  std::size_t one_three_flat = 0;
+  std::size_t not_flat = 0;
+};
+
+/// Classifies every tet. Complexity: O(|tets|).
+[[nodiscard]] FlatnessReport classify_tets(const std::vector<Point3>& positions,
+                                           const std::vector<TetKey>& tets,
+                                           const FlatnessOptions& options = {});
+
+/// Whether each step of a sequence is top-down (Prop 7 applies to top-down sequences).
+struct SequenceTopDown {
+  std::size_t top_down = 0;                     ///< steps with a large angle at their edge
+  std::vector<std::size_t> not_top_down_steps;  ///< indices of the others, ascending
+  [[nodiscard]] bool all_top_down() const { return not_top_down_steps.empty(); }
+};
+
+/// \pre every id of the sequence is < positions.size(). Complexity: O(steps).
+[[nodiscard]] SequenceTopDown top_down_steps(const std::vector<Point3>& positions,
+                                             const PeelSequence& sequence,
+                                             const FlatnessOptions& options = {});
+
+/// "2-2-flat", "1-3-flat", "not flat".
+[[nodiscard]] const char* to_string(Flatness type);
+
+}  // namespace isopeel::reference
