@@ -2,7 +2,18 @@
 # Dependency rule: OpenMesh, Boost.Graph and nlohmann_json only; never isopeel::reference.
 isopeel_library(verify SOURCES
   src/atomic_file.cpp
+  src/coincident_vertices.cpp
+  src/polygon_mesh.cpp
+  src/mesh_reader.cpp
+  src/io/text_lines.cpp
+  src/io/mesh_formats.cpp
+  src/io/off_reader.cpp
+  src/io/ply_reader.cpp
+  src/io/obj_reader.cpp
+  src/io/stl_reader.cpp
 )
+# Private headers of the readers and writers (src/io/*.hpp, src/coincident_vertices.hpp).
+target_include_directories(isopeel_verify PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(isopeel_verify PUBLIC OpenMeshCore Boost::headers nlohmann_json::nlohmann_json)
 
 if(ISOPEEL_BUILD_TESTS)

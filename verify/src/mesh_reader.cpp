@@ -1,0 +1,45 @@
+#include <algorithm>
+#include <cctype>
+#include <string>
+
+#include <isopeel/verify/errors.hpp>
+#include <isopeel/verify/mesh_reader.hpp>
+
+#include "io/mesh_formats.hpp"
+
+namespace isopeel::verify {
+
+namespace {
+
+std::string lower_extension(const std::filesystem::path& path) {
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
+}  // namespace
+
+PolygonMesh read_polygon_mesh(const std::filesystem::path& path) {
+  const std::string source = path.string();
+  const std::string extension = lower_extension(path);
+  using Reader = PolygonMesh (*)(const std::string&, std::string_view);
+  Reader reader = nullptr;
+  if (extension == ".off") {
+    reader = &detail::read_off;
+  } else if (extension == ".ply") {
+    reader = &detail::read_ply;
+  } else if (extension == ".obj") {
+    reader = &detail::read_obj;
+  } else if (extension == ".stl") {
+    reader = &detail::read_stl;
+  } else {
+    throw InputError(source + ": unknown mesh format '" + extension +
+                     "' (expected .off, .ply, .obj or .stl)");
+  }
+  const std::string bytes = detail::read_whole_file(path);
+  if (bytes.empty()) throw InputError(source + ": empty file");
+  return reader(source, bytes);
+}
+
+}  // namespace isopeel::verify
