@@ -11,6 +11,7 @@ option(ISOPEEL_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF
 option(ISOPEEL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ISOPEEL_BUILD_TESTS "Build the unit and property tests" ON)
 option(ISOPEEL_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(ISOPEEL_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -42,6 +43,9 @@ if(ISOPEEL_BUILD_TESTS)
 endif()
 if(ISOPEEL_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(ISOPEEL_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Installation: headers, the three libraries, the CLI and a package config so that

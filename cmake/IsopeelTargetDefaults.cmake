@@ -15,6 +15,9 @@ function(isopeel_target_defaults target)
     target_compile_options(${target} PRIVATE ${_san} -O1)
     target_link_options(${target} PRIVATE ${_san})
   endif()
+  if(ISOPEEL_FUZZ)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
 endfunction()
 
 # isopeel_library(<name> SOURCES ... ) — one of the three libraries: target isopeel_<name>,
