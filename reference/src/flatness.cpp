@@ -22,10 +22,6 @@ double dot(const Vec& a, const Vec& b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-double norm(const Vec& a) {
-  return std::hypot(a[0], a[1], a[2]);
-}
-
 // Whether p projects orthogonally into the interior of triangle abc (barycentric coordinates
 // of the projection all > 0, computed from signed areas against the triangle's normal).
 bool projects_inside(const Point3& p, const Point3& a, const Point3& b, const Point3& c) {
@@ -37,16 +33,6 @@ bool projects_inside(const Point3& p, const Point3& a, const Point3& b, const Po
 }
 
 }  // namespace
-
-double dihedral_angle(const Point3& p, const Point3& q, const Point3& r, const Point3& s) {
-  const Vec e = sub(q, p);
-  const Vec n1 = cross(e, sub(r, p));
-  const Vec n2 = cross(e, sub(s, p));
-  const double sine = norm(cross(n1, n2));
-  const double cosine = dot(n1, n2);
-  if (sine == 0.0 && cosine == 0.0) return 0.0;
-  return std::atan2(sine, cosine);
-}
 
 std::array<double, 6> dihedral_angles(const std::vector<Point3>& positions, const TetKey& tet) {
   const auto edges = edges_of(tet);
@@ -110,8 +96,8 @@ TetFlatness classify_tet(const std::vector<Point3>& positions, const TetKey& tet
   return f;
 }
 
-bool is_top_down(const std::vector<Point3>& positions, const TetKey& tet, const EdgeKey& edge,
-                 const FlatnessOptions& options) {
+bool is_top_down_peel(const std::vector<Point3>& positions, const TetKey& tet, const EdgeKey& edge,
+                      const FlatnessOptions& options) {
   return dihedral_angle_at(positions, tet, edge) >= std::numbers::pi - options.threshold;
 }
 
@@ -140,7 +126,7 @@ SequenceTopDown top_down_steps(const std::vector<Point3>& positions, const PeelS
                                const FlatnessOptions& options) {
   SequenceTopDown result;
   for (std::size_t i = 0; i < sequence.steps.size(); ++i) {
-    if (is_top_down(positions, sequence.steps[i].tet, sequence.steps[i].edge, options)) {
+    if (is_top_down_peel(positions, sequence.steps[i].tet, sequence.steps[i].edge, options)) {
       ++result.top_down;
     } else {
       result.not_top_down_steps.push_back(i);

@@ -87,9 +87,9 @@ TEST(Flatness, SliverIsTwoTwoFlatWithLargeAnglesAtTheDiagonals) {
   EXPECT_NEAR(f.dihedral[5], kPi - 2 * std::atan(0.1), 1e-14);  // edge 23 = cd
   EXPECT_TRUE(f.large[0] && f.large[5]);
   for (int i = 1; i < 5; ++i) EXPECT_FALSE(f.large[static_cast<std::size_t>(i)]);
-  EXPECT_TRUE(is_top_down(p, t, {0, 1}));
-  EXPECT_TRUE(is_top_down(p, t, {2, 3}));
-  EXPECT_FALSE(is_top_down(p, t, {0, 2}));  // a side of the square: small angle
+  EXPECT_TRUE(is_top_down_peel(p, t, {0, 1}));
+  EXPECT_TRUE(is_top_down_peel(p, t, {2, 3}));
+  EXPECT_FALSE(is_top_down_peel(p, t, {0, 2}));  // a side of the square: small angle
 }
 
 TEST(Flatness, ThresholdDecidesFlatness) {
@@ -127,7 +127,8 @@ TEST(Flatness, ReportCountsAndSequenceTopDown) {
 }
 
 TEST(Flatness, DegenerateIsZeroNotNan) {
-  const std::vector<Point3> p{{0, 0, 0}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  // The third vertex on the line of the edge: no half-plane, documented as 0.
+  const std::vector<Point3> p{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 1, 0}};
   EXPECT_EQ(dihedral_angle(p[0], p[1], p[2], p[3]), 0.0);
 }
 

@@ -1,29 +1,19 @@
 #pragma once
 /// \file flatness.hpp
 /// Dihedral angles of tetrahedra and their ε-flatness type (paper §3.3), and whether each
-/// peel of a sequence was top-down. The one dihedral-angle formula of isopeel: PEEL's
-/// top-down rule (peel.hpp) and the sequence checks both call `dihedral_angle`.
+/// peel of a sequence was top-down. Angles come from the one dihedral-angle formula of
+/// isopeel, dihedral_angle() in dihedral_angle.hpp (also used by PEEL's order).
 
 #include <array>
 #include <cstddef>
 #include <numbers>
 #include <vector>
 
+#include <isopeel/reference/dihedral_angle.hpp>
 #include <isopeel/reference/peel_sequence.hpp>
 #include <isopeel/verify/complex.hpp>
 
 namespace isopeel::reference {
-
-/// Interior dihedral angle, in [0, π], of tetrahedron pqrs at its edge pq: the angle between
-/// the half-planes bounded by line pq that contain r and s. With e = q − p, u = r − p,
-/// v = s − p, n1 = e × u, n2 = e × v (the perpendiculars of r and s to the edge, turned by
-/// 90° about e, which keeps their angle):  angle = atan2(|n1 × n2|, n1 · n2).
-/// atan2 of (sin, cos) is accurate at every angle, including near 0 and π where acos of a
-/// normalised dot product loses half the digits. Example: the regular tetrahedron gives
-/// acos(1/3) ≈ 70.53° at every edge. Returns 0 for a degenerate (zero-area) configuration.
-/// Complexity: O(1).
-[[nodiscard]] double dihedral_angle(const Point3& p, const Point3& q, const Point3& r,
-                                    const Point3& s);
 
 /// The six interior dihedral angles of `tet` at its edges in the order of edges_of(tet).
 /// \pre every id of `tet` is < positions.size().
@@ -66,10 +56,12 @@ struct TetFlatness {
 [[nodiscard]] TetFlatness classify_tet(const std::vector<Point3>& positions, const TetKey& tet,
                                        const FlatnessOptions& options = {});
 
-/// Whether peeling `tet` at `edge` is top-down (§3.3): its dihedral angle at `edge` is large
-/// (≥ π − θ). Defined for any tet; for a 2-2-flat one it means one of its two diagonals.
-[[nodiscard]] bool is_top_down(const std::vector<Point3>& positions, const TetKey& tet,
-                               const EdgeKey& edge, const FlatnessOptions& options = {});
+/// Whether peeling `tet` at `edge` is top-down (§3.3) under threshold θ: its dihedral angle
+/// at `edge` is large (≥ π − θ). Defined for any tet; for a 2-2-flat one it means one of its
+/// two diagonals. (peel.hpp's is_top_down(double) uses the looser angle > π/2 to count
+/// PEEL's own steps; both agree on every tet that is 2-2-flat under θ ≤ π/2.)
+[[nodiscard]] bool is_top_down_peel(const std::vector<Point3>& positions, const TetKey& tet,
+                                    const EdgeKey& edge, const FlatnessOptions& options = {});
 
 /// Types of a set of tets (e.g. the tets of C_α(P)), with per-type counts.
 struct FlatnessReport {
