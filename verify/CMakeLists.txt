@@ -2,6 +2,9 @@
 # Dependency rule: OpenMesh, Boost.Graph and nlohmann_json only; never isopeel::reference.
 isopeel_library(verify SOURCES
   src/atomic_file.cpp
+  src/classification.cpp
+  src/complex_analysis.cpp
+  src/topology.cpp
   src/coincident_vertices.cpp
   src/polygon_mesh.cpp
   src/mesh_reader.cpp
@@ -19,5 +22,7 @@ target_link_libraries(isopeel_verify PUBLIC OpenMeshCore Boost::headers nlohmann
 if(ISOPEEL_BUILD_TESTS)
   isopeel_gtest(verify_tests LABELS verify SOURCES
     tests/atomic_file_test.cpp
+    tests/classification_test.cpp
+    tests/topology_test.cpp
     LIBS isopeel::verify)
 endif()
