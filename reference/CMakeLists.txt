@@ -1,15 +1,27 @@
 # isopeel::reference — the paper's PEEL on CGAL's Delaunay triangulation (EPICK), peel
 # sequences and their checks.
+include(CGAL_TBB_support)
 isopeel_library(reference SOURCES
   src/simplicial_complex.cpp
   src/dihedral_angle.cpp
   src/peel.cpp
+  src/alpha_complex.cpp
+  src/advancing_front.cpp
+  src/scale_space.cpp
+  src/sequence_io.cpp
+  src/flatness.cpp
+  src/compatibility.cpp
 )
-target_link_libraries(isopeel_reference PUBLIC isopeel::verify PRIVATE CGAL::CGAL TBB::tbb)
+target_link_libraries(isopeel_reference PUBLIC isopeel::verify PRIVATE CGAL::CGAL CGAL::TBB_support)
 
 if(ISOPEEL_BUILD_TESTS)
   isopeel_gtest(reference_tests LABELS reference SOURCES
     tests/simplicial_complex_test.cpp
     tests/peel_test.cpp
-    LIBS isopeel::reference)
+    tests/alpha_complex_test.cpp
+    tests/reconstructors_test.cpp
+    tests/sequence_io_test.cpp
+    tests/flatness_test.cpp
+    tests/compatibility_test.cpp
+    LIBS isopeel::reference CGAL::CGAL CGAL::TBB_support)
 endif()
