@@ -5,6 +5,8 @@ isopeel_library(verify SOURCES
   src/classification.cpp
   src/complex_analysis.cpp
   src/topology.cpp
+  src/orientation.cpp
+  src/expectation.cpp
   src/coincident_vertices.cpp
   src/polygon_mesh.cpp
   src/mesh_reader.cpp
@@ -14,6 +16,8 @@ isopeel_library(verify SOURCES
   src/io/ply_reader.cpp
   src/io/obj_reader.cpp
   src/io/stl_reader.cpp
+  src/mesh_writer.cpp
+  src/point_io.cpp
 )
 # Private headers of the readers and writers (src/io/*.hpp, src/coincident_vertices.hpp).
 target_include_directories(isopeel_verify PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -24,5 +28,7 @@ if(ISOPEEL_BUILD_TESTS)
     tests/atomic_file_test.cpp
     tests/classification_test.cpp
     tests/topology_test.cpp
+    tests/orientation_test.cpp
+    tests/expectation_test.cpp
     LIBS isopeel::verify)
 endif()

@@ -10,7 +10,7 @@
 /// vertices, return an empty mesh for garbage, hang on a PLY without `end_header`, and reject
 /// valid OFF files with comments before the header. On a corpus of 29 malformed files they
 /// report success on 17. (CGAL's OBJ reader crashes on index 0 or out-of-range indices.)
-/// OpenMesh's IO layer is used on the writer side only (mesh_writer.hpp).
+/// OpenMesh's IO layer is not used for files at all (for the writers see mesh_writer.hpp).
 ///
 /// Accepted input:
 /// - OFF: keyword [ST][C][N]OFF (4OFF/nOFF rejected), counts "V F [E]" on the keyword line or

@@ -1,0 +1,140 @@
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <string>
+
+#include <isopeel/verify/atomic_file.hpp>
+#include <isopeel/verify/errors.hpp>
+#include <isopeel/verify/point_io.hpp>
+
+#include "io/mesh_formats.hpp"
+#include "io/output_buffer.hpp"
+#include "io/text_lines.hpp"
+
+namespace isopeel::verify {
+
+namespace {
+
+std::string lower_extension(const std::filesystem::path& path) {
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
+std::vector<Point3> read_xyz(const std::string& source, std::string_view bytes) {
+  std::vector<Point3> points;
+  detail::TextLines lines(bytes);
+  std::string_view line;
+  std::string_view token;
+  std::size_t columns = 0;  // of the first data line
+  while (lines.next(line)) {
+    const auto content = detail::strip_comment(line, '#');
+    if (detail::is_blank_line(content)) continue;
+    detail::Tokens tokens(content);
+    Point3 p{};
+    std::size_t count = 0;
+    while (tokens.next(token)) {
+      double value = 0.0;
+      const auto status = detail::parse_double(token, value);
+      if (status != detail::NumberStatus::Ok) {
+        detail::fail_at_line(
+            source, lines.line_number(),
+            "point " + std::to_string(points.size()) + ": " + detail::describe(status, token));
+      }
+      if (count < 3) p[count] = value;
+      ++count;
+    }
+    if (count < 3) {
+      detail::fail_at_line(source, lines.line_number(),
+                           "point " + std::to_string(points.size()) + " has " +
+                               std::to_string(count) + " columns, expected at least 3 (x y z)");
+    }
+    if (columns == 0) columns = count;
+    if (count != columns) {
+      detail::fail_at_line(source, lines.line_number(),
+                           "point " + std::to_string(points.size()) + " has " +
+                               std::to_string(count) + " columns, but the first point has " +
+                               std::to_string(columns));
+    }
+    points.push_back(p);
+  }
+  if (points.empty()) {
+    detail::fail_at_line(source, lines.line_number(), "no point in the file");
+  }
+  return points;
+}
+
+void check_finite(const std::string& target, const std::vector<Point3>& values, const char* what) {
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    for (const double c : values[i]) {
+      if (!std::isfinite(c)) {
+        throw InputError(target + ": cannot write: " + what + " " + std::to_string(i) +
+                         " has a non-finite coordinate");
+      }
+    }
+  }
+}
+
+void write_triple(detail::OutputBuffer& out, const Point3& p) {
+  out.number(p[0]);
+  out.character(' ');
+  out.number(p[1]);
+  out.character(' ');
+  out.number(p[2]);
+}
+
+}  // namespace
+
+std::vector<Point3> read_points(const std::filesystem::path& path) {
+  const std::string source = path.string();
+  const std::string extension = lower_extension(path);
+  if (extension != ".xyz" && extension != ".ply" && extension != ".off") {
+    throw InputError(source + ": unknown point format '" + extension +
+                     "' (expected .xyz, .ply or .off)");
+  }
+  const std::string bytes = detail::read_whole_file(path);
+  if (bytes.empty()) throw InputError(source + ": empty file");
+  if (extension == ".xyz") return read_xyz(source, bytes);
+  auto mesh =
+      extension == ".ply" ? detail::read_ply(source, bytes) : detail::read_off(source, bytes);
+  if (mesh.positions.empty()) throw InputError(source + ": no point in the file");
+  return std::move(mesh.positions);
+}
+
+void write_points(const std::filesystem::path& path, const std::vector<Point3>& points,
+                  const std::vector<Point3>* normals) {
+  const std::string target = path.string();
+  const std::string extension = lower_extension(path);
+  if (extension != ".xyz" && extension != ".ply") {
+    throw InputError(target + ": cannot write point format '" + extension +
+                     "' (expected .xyz or .ply)");
+  }
+  if (normals && normals->size() != points.size()) {
+    throw InputError(target + ": cannot write: " + std::to_string(normals->size()) +
+                     " normals for " + std::to_string(points.size()) + " points");
+  }
+  check_finite(target, points, "point");
+  if (normals) check_finite(target, *normals, "normal");
+  write_atomically(path, [&](const std::filesystem::path& temporary) {
+    detail::OutputBuffer out(temporary, target);
+    if (extension == ".ply") {
+      out.text("ply\nformat ascii 1.0\ncomment written by isopeel\nelement vertex ");
+      out.number(std::uint64_t{points.size()});
+      out.text("\nproperty double x\nproperty double y\nproperty double z\n");
+      if (normals) out.text("property double nx\nproperty double ny\nproperty double nz\n");
+      out.text("end_header\n");
+    }
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      write_triple(out, points[i]);
+      if (normals) {
+        out.character(' ');
+        write_triple(out, (*normals)[i]);
+      }
+      out.character('\n');
+    }
+    out.finish();
+  });
+}
+
+}  // namespace isopeel::verify
