@@ -5,8 +5,6 @@ isopeel_library(verify SOURCES
   src/classification.cpp
   src/complex_analysis.cpp
   src/topology.cpp
-  src/orientation.cpp
-  src/expectation.cpp
   src/coincident_vertices.cpp
   src/polygon_mesh.cpp
   src/mesh_reader.cpp
