@@ -1,2 +1,20 @@
 # isopeel::generators — known surfaces with boundary, samplers, sample quality, RapidCheck
 # recipes. Dependency rule: no CGAL (Eigen and isopeel::verify's complex type only).
+isopeel_library(generators SOURCES
+  src/surface.cpp
+  src/chart_surface.cpp
+  src/trimmed_surface.cpp
+  src/implicit_surface.cpp
+  src/catalog.cpp
+  src/nearest_neighbours.cpp
+  src/reach.cpp
+  src/sampler.cpp
+  src/sample_quality.cpp
+)
+target_link_libraries(isopeel_generators PUBLIC isopeel::verify Eigen3::Eigen)
+
+if(ISOPEEL_BUILD_TESTS)
+  isopeel_gtest(generators_tests LABELS generators SOURCES
+    tests/catalog_test.cpp
+    LIBS isopeel::generators)
+endif()

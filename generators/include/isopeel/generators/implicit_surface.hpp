@@ -1,0 +1,65 @@
+#pragma once
+/// \file implicit_surface.hpp
+/// A closed surface Σ = {x : F(x) = 0} with ∇F ≠ 0 on Σ (F < 0 inside). Used where one chart
+/// is impractical (genus g ≥ 2). Triangulated by marching tetrahedra on the Freudenthal
+/// (Kuhn) subdivision of a cubic grid — six tetrahedra per cube, consistent across cubes, so
+/// the result is a closed 2-manifold whenever no grid node has F = 0 (zeros count as
+/// positive) — with each vertex then moved onto Σ by Newton steps along ∇F.
+
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <isopeel/generators/surface.hpp>
+
+namespace isopeel::generators {
+
+class PointGrid;
+
+struct ImplicitDefinition {
+  std::string name;
+  SurfaceTruth truth;
+  std::function<double(const Point3&)> function;  ///< F, C² near Σ
+  std::array<Point3, 2> box;                      ///< contains Σ strictly inside
+  std::size_t sampling_resolution = 72;           ///< grid of the sampling mesh
+};
+
+class ImplicitSurface final : public Surface {
+ public:
+  /// Builds the sampling mesh (marching tetrahedra at `sampling_resolution`): O(res³).
+  explicit ImplicitSurface(ImplicitDefinition definition);
+
+  [[nodiscard]] std::string name() const override { return def_.name; }
+  [[nodiscard]] SurfaceTruth truth() const override { return def_.truth; }
+  /// From the nearest sampling-mesh vertex: y ← P(y + T_y(q − y)) with T_y the projection on
+  /// the tangent plane and P three Newton steps onto F = 0, until the step is < 1e-13.
+  [[nodiscard]] ClosestPoint closest_point(const Point3& query) const override;
+  /// Area of reference_mesh(2 × sampling_resolution) (error O(h²)), computed once.
+  [[nodiscard]] double area() const override;
+  /// Numerical (half the estimate_reach value); no proven bound for implicit surfaces.
+  [[nodiscard]] double reach_lower_bound() const override;
+  [[nodiscard]] bool reach_bound_is_proven() const override { return false; }
+  /// Marching tetrahedra with `resolution` cubes along the longest side of the box.
+  [[nodiscard]] ReferenceMesh reference_mesh(std::size_t resolution) const override;
+  /// A point of the sampling mesh drawn by area, then projected onto Σ: area-uniform up to
+  /// the O(h²) distortion of that projection (h the sampling-mesh spacing).
+  [[nodiscard]] SurfacePoint random_point(Engine& engine) const override;
+  [[nodiscard]] std::array<Point3, 2> bounding_box() const override { return def_.box; }
+
+  [[nodiscard]] double value(const Point3& x) const { return def_.function(x); }
+  [[nodiscard]] Point3 gradient(const Point3& x) const;
+  /// Newton steps x ← x − F ∇F / |∇F|² (at most 8, until |F| < 1e-14 |∇F|).
+  [[nodiscard]] Point3 project(Point3 x) const;
+
+ private:
+  ImplicitDefinition def_;
+  ReferenceMesh sampling_mesh_;
+  std::vector<double> cumulative_area_;
+  std::shared_ptr<const PointGrid> vertex_grid_;
+  mutable std::once_flag area_once_, reach_once_;
+  mutable double area_ = 0.0, numeric_reach_ = 0.0;
+};
+
+}  // namespace isopeel::generators

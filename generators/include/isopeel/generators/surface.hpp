@@ -1,0 +1,124 @@
+#pragma once
+/// \file surface.hpp
+/// A known smooth compact surface Σ ⊂ R³ (possibly with boundary ∂Σ): its exact topology,
+/// exact points, closest-point projection, area, a lower bound of its reach ρ and a fine
+/// triangulation with the right topology. Every generator surface implements this interface;
+/// the catalogue (catalog.hpp) builds them from a spec string.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <isopeel/verify/complex.hpp>
+
+namespace isopeel::generators {
+
+/// The topology of Σ, known by construction (each value is derived by hand in
+/// docs/surfaces.md), in the vocabulary of verify's TopologyReport.
+struct SurfaceTruth {
+  long components = 1;
+  long euler_characteristic = 2;
+  long boundary_loops = 0;
+  bool orientable = true;
+  std::optional<long> genus;      ///< orientable only: g = (2 − χ − b)/2
+  std::optional<long> crosscaps;  ///< non-orientable only: k = 2 − χ − b
+  /// verify::surface_name(orientable, g or k, b), e.g. "Möbius band".
+  std::string classification;
+  /// Bands with an even number k of half-twists: linking number k/2 of the two boundary
+  /// loops, both oriented along the core (direction of increasing angle).
+  std::optional<long> boundary_linking_number;
+  /// Bands with an odd number k of half-twists: the knot type of the single boundary loop,
+  /// "unknot" (k = ±1), "trefoil" (k = ±3), else "torus knot T(2,k)".
+  std::optional<std::string> boundary_knot;
+
+  friend bool operator==(const SurfaceTruth&, const SurfaceTruth&) = default;
+};
+
+/// Builds the truth of a connected surface from orientability, g or k, and b; χ follows from
+/// the classification (χ = 2 − 2g − b orientable, 2 − k − b non-orientable) and the name
+/// from verify::surface_name. \pre genus_or_crosscaps ≥ 0 (≥ 1 if non-orientable), b ≥ 0.
+[[nodiscard]] SurfaceTruth connected_surface_truth(bool orientable, long genus_or_crosscaps,
+                                                   long boundary_loops);
+
+/// The truth as JSON with the keys `isopeel verify --json` prints for the whole complex:
+/// "components", "euler_characteristic", "boundary_loops", "orientable", "manifold" (always
+/// true: every catalogue surface is a 2-manifold), "genus" and "crosscaps" (each only when
+/// defined, as verify does), "classification"; plus "boundary_linking_number" /
+/// "boundary_knot" when defined.
+[[nodiscard]] nlohmann::json to_json(const SurfaceTruth& truth);
+
+/// A point of Σ with its unit normal (on a non-orientable surface the sign is local).
+struct SurfacePoint {
+  Point3 point{};
+  Point3 normal{};
+};
+
+/// Result of a closest-point query.
+struct ClosestPoint {
+  Point3 point{};            ///< the foot point on Σ
+  Point3 normal{};           ///< unit normal of Σ at `point`
+  double distance = 0.0;     ///< |query − point|
+  bool on_boundary = false;  ///< `point` lies on ∂Σ (the projection was clamped there)
+};
+
+/// A fine triangulation of Σ: vertices on Σ, seams identified exactly (no duplicated seam
+/// vertices), so that verify::topology(complex) has the topology of truth().
+struct ReferenceMesh {
+  std::vector<Point3> positions;
+  verify::TriangleComplex complex;
+};
+
+/// The random engine of every generator: std::mt19937_64, whose output is fixed by the C++
+/// standard. Distributions are our own (random.hpp), never std:: distributions.
+using Engine = std::mt19937_64;
+
+/// A known surface. Implementations are immutable after construction, so one surface may be
+/// queried from several threads.
+class Surface {
+ public:
+  virtual ~Surface() = default;
+
+  /// Canonical spec with all parameters, e.g. "band:twists=3,radius=1,width=0.3";
+  /// make_surface(name()) rebuilds the same surface.
+  [[nodiscard]] virtual std::string name() const = 0;
+
+  /// The exact topology, by construction.
+  [[nodiscard]] virtual SurfaceTruth truth() const = 0;
+
+  /// The point of Σ nearest to `query` (a local minimiser of the distance found from the
+  /// nearest point of a dense precomputed set, then refined: Gauss-Newton / Levenberg-
+  /// Marquardt on the parameters with clamping at ∂Σ, or Newton projection for implicit
+  /// surfaces). Exact up to ~1e-10 for queries within the reach; for farther queries it is
+  /// a good local answer. Complexity: O(1) expected (grid lookup + ≤ 50 iterations).
+  [[nodiscard]] virtual ClosestPoint closest_point(const Point3& query) const = 0;
+
+  /// Area of Σ (per surface: composite Gauss-Legendre quadrature of the exact area element,
+  /// a closed form, or the area of a very fine reference mesh; docs/surfaces.md says which).
+  [[nodiscard]] virtual double area() const = 0;
+
+  /// A lower bound of ρ = inf over Σ of lfs (paper §2.1), derived per surface in
+  /// docs/surfaces.md. When reach_bound_is_proven() is false the value is a conservative
+  /// numerical value (half the estimate_reach value), not a proof.
+  [[nodiscard]] virtual double reach_lower_bound() const = 0;
+  [[nodiscard]] virtual bool reach_bound_is_proven() const = 0;
+
+  /// A triangulation of Σ with about `resolution` vertices along the longest parameter
+  /// direction (the exact count depends on the surface). \pre resolution ≥ 8.
+  /// Complexity: O(resolution²) (O(resolution³) for implicit surfaces).
+  [[nodiscard]] virtual ReferenceMesh reference_mesh(std::size_t resolution) const = 0;
+
+  /// One point drawn from the area measure of Σ (i.i.d. uniform by area, up to the
+  /// documented approximation of implicit and mesh-defined surfaces).
+  [[nodiscard]] virtual SurfacePoint random_point(Engine& engine) const = 0;
+
+  /// Axis-aligned bounding box {min, max} of Σ (not necessarily tight).
+  [[nodiscard]] virtual std::array<Point3, 2> bounding_box() const = 0;
+};
+
+}  // namespace isopeel::generators

@@ -1,0 +1,471 @@
+/// \file catalog.cpp
+/// The catalogue: spec parsing and one factory per surface. Constructions, truths and reach
+/// bounds are derived in docs/surfaces.md.
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <set>
+
+#include <isopeel/generators/catalog.hpp>
+#include <isopeel/generators/chart_surface.hpp>
+#include <isopeel/generators/implicit_surface.hpp>
+#include <isopeel/generators/trimmed_surface.hpp>
+#include <isopeel/verify/errors.hpp>
+
+#include "vec3.hpp"
+
+namespace isopeel::generators {
+
+using namespace detail;
+using std::numbers::pi;
+
+namespace {
+
+std::string format_number(double x) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, result.ptr);
+}
+
+/// The key=value pairs of a spec, consumed by the factory; leftovers are errors.
+class SpecParameters {
+ public:
+  SpecParameters(std::string spec, std::string surface, std::string_view text)
+      : spec_(std::move(spec)), surface_(std::move(surface)) {
+    std::size_t start = 0;
+    while (start < text.size()) {
+      auto end = text.find(',', start);
+      if (end == std::string_view::npos) end = text.size();
+      const auto item = text.substr(start, end - start);
+      const auto eq = item.find('=');
+      if (eq == std::string_view::npos || eq == 0 || eq + 1 == item.size()) {
+        fail("expected key=value, got '" + std::string(item) + "'");
+      }
+      values_[std::string(item.substr(0, eq))] = std::string(item.substr(eq + 1));
+      start = end + 1;
+    }
+  }
+
+  double real(const std::string& key, double fallback, double lo, double hi) {
+    known_.insert(key);
+    canonical_.emplace_back(key, "");
+    const auto it = values_.find(key);
+    double x = fallback;
+    if (it != values_.end()) {
+      const auto& s = it->second;
+      const auto r = std::from_chars(s.data(), s.data() + s.size(), x);
+      if (r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(x)) {
+        fail(key + " must be a number, got '" + s + "'");
+      }
+    }
+    if (!(x >= lo && x <= hi)) {
+      fail(key + " must be in [" + format_number(lo) + ", " + format_number(hi) + "], got " +
+           format_number(x));
+    }
+    canonical_.back().second = format_number(x);
+    return x;
+  }
+
+  long integer(const std::string& key, long fallback, long lo, long hi) {
+    known_.insert(key);
+    canonical_.emplace_back(key, "");
+    const auto it = values_.find(key);
+    long x = fallback;
+    if (it != values_.end()) {
+      const auto& s = it->second;
+      const auto r = std::from_chars(s.data(), s.data() + s.size(), x);
+      if (r.ec != std::errc() || r.ptr != s.data() + s.size()) {
+        fail(key + " must be an integer, got '" + s + "'");
+      }
+    }
+    if (x < lo || x > hi) {
+      fail(key + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+           std::to_string(x));
+    }
+    canonical_.back().second = std::to_string(x);
+    return x;
+  }
+
+  /// Throws for keys no factory read; returns the canonical spec "name:k=v,...".
+  std::string finish(const std::string& canonical_name) {
+    for (const auto& [key, value] : values_) {
+      if (!known_.contains(key)) {
+        std::string valid;
+        for (const auto& k : known_) valid += (valid.empty() ? "" : ", ") + k;
+        fail("unknown parameter '" + key + "' (valid: " + (valid.empty() ? "none" : valid) + ")");
+      }
+    }
+    std::string result = canonical_name;
+    for (std::size_t i = 0; i < canonical_.size(); ++i) {
+      result += (i == 0 ? ":" : ",") + canonical_[i].first + "=" + canonical_[i].second;
+    }
+    return result;
+  }
+
+  [[noreturn]] void fail(const std::string& problem) const {
+    throw InputError("surface '" + spec_ + "': " + problem);
+  }
+
+ private:
+  std::string spec_, surface_;
+  std::map<std::string, std::string> values_;
+  std::set<std::string> known_;
+  std::vector<std::pair<std::string, std::string>> canonical_;
+};
+
+using Factory = std::function<std::unique_ptr<Surface>(SpecParameters&)>;
+
+std::unique_ptr<Surface> chart(ChartDefinition d) {
+  return std::make_unique<ChartSurface>(std::move(d));
+}
+
+constexpr double kBig = 1e6;
+
+std::unique_ptr<Surface> make_disk(SpecParameters& p) {
+  const double R = p.real("radius", 1.0, 1e-6, kBig);
+  ChartDefinition d;
+  d.name = p.finish("disk");
+  d.truth = connected_surface_truth(true, 0, 1);
+  d.domain = {0.0, 2.0 * pi, 0.0, R, USides::Periodic, false, true, false};
+  d.evaluate = [](double t, double r) { return Point3{r * std::cos(t), r * std::sin(t), 0.0}; };
+  d.proven_reach_bound = R / 2.0;
+  return chart(std::move(d));
+}
+
+std::unique_ptr<Surface> make_cap(SpecParameters& p) {
+  const double R = p.real("radius", 1.0, 1e-6, kBig);
+  const double a = p.real("angle", 1.2, 0.05, pi / 2.0);
+  ChartDefinition d;
+  d.name = p.finish("cap");
+  d.truth = connected_surface_truth(true, 0, 1);
+  d.domain = {0.0, 2.0 * pi, 0.0, a, USides::Periodic, false, true, false};
+  d.evaluate = [R](double t, double f) {
+    return Point3{R * std::sin(f) * std::cos(t), R * std::sin(f) * std::sin(t), R * std::cos(f)};
+  };
+  d.proven_reach_bound = R * std::sin(a) / 2.0;
+  return chart(std::move(d));
+}
+
+std::unique_ptr<Surface> make_annulus(SpecParameters& p) {
+  const double r1 = p.real("inner", 0.5, 1e-6, kBig);
+  const double r2 = p.real("outer", 1.0, 1e-6, kBig);
+  if (!(r2 > r1)) p.fail("outer must be larger than inner");
+  ChartDefinition d;
+  d.name = p.finish("annulus");
+  d.truth = connected_surface_truth(true, 0, 2);
+  d.domain = {0.0, 2.0 * pi, r1, r2, USides::Periodic, false, false, false};
+  d.evaluate = [](double t, double r) { return Point3{r * std::cos(t), r * std::sin(t), 0.0}; };
+  d.proven_reach_bound = std::min(r1 / 2.0, (r2 - r1) / 4.0);
+  return chart(std::move(d));
+}
+
+std::unique_ptr<Surface> make_cylinder(SpecParameters& p) {
+  const double r = p.real("radius", 1.0, 1e-6, kBig);
+  const double H = p.real("height", 2.0, 1e-6, kBig);
+  ChartDefinition d;
+  d.name = p.finish("cylinder");
+  d.truth = connected_surface_truth(true, 0, 2);
+  d.domain = {0.0, 2.0 * pi, -H / 2.0, H / 2.0, USides::Periodic, false, false, false};
+  d.evaluate = [r](double t, double z) { return Point3{r * std::cos(t), r * std::sin(t), z}; };
+  d.proven_reach_bound = std::min(r / 2.0, H / 4.0);
+  return chart(std::move(d));
+}
+
+std::string knot_name(long k) {
+  const long a = std::abs(k);
+  if (a == 1) return "unknot";
+  if (a == 3) return "trefoil";
+  return "torus knot T(2," + std::to_string(k) + ")";
+}
+
+std::unique_ptr<Surface> band(SpecParameters& p, std::optional<long> fixed_twists) {
+  const long k = fixed_twists ? *fixed_twists : p.integer("twists", 1, -99, 99);
+  const double R = p.real("radius", 1.0, 1e-6, kBig);
+  const double w = p.real("width", 0.3, 1e-6, kBig);
+  if (!(w < R)) p.fail("width (half-width of the band) must be smaller than radius");
+  ChartDefinition d;
+  if (fixed_twists) {
+    d.name = p.finish("moebius");
+  } else {
+    d.name = p.finish("band");
+  }
+  const bool odd = k % 2 != 0;
+  d.truth = odd ? connected_surface_truth(false, 1, 1) : connected_surface_truth(true, 0, 2);
+  if (odd) {
+    d.truth.boundary_knot = knot_name(k);
+  } else {
+    d.truth.boundary_linking_number = k / 2;
+  }
+  d.domain = {0.0, 2.0 * pi, -w, w, odd ? USides::Twisted : USides::Periodic, false, false, false};
+  const double half = static_cast<double>(k) / 2.0;
+  d.evaluate = [R, half](double t, double s) {
+    const double radial = R + s * std::cos(half * t);
+    return Point3{radial * std::cos(t), radial * std::sin(t), s * std::sin(half * t)};
+  };
+  return chart(std::move(d));
+}
+
+std::unique_ptr<Surface> make_sphere_chart(double R, const std::string& name) {
+  ChartDefinition d;
+  d.name = name;
+  d.truth = connected_surface_truth(true, 0, 0);
+  d.domain = {0.0, 2.0 * pi, 0.0, pi, USides::Periodic, false, true, true};
+  d.evaluate = [R](double t, double f) {
+    return Point3{R * std::sin(f) * std::cos(t), R * std::sin(f) * std::sin(t), R * std::cos(f)};
+  };
+  d.proven_reach_bound = R;
+  return chart(std::move(d));
+}
+
+std::unique_ptr<Surface> make_torus_chart(double R, double r, const std::string& name) {
+  ChartDefinition d;
+  d.name = name;
+  d.truth = connected_surface_truth(true, 1, 0);
+  d.domain = {0.0, 2.0 * pi, 0.0, 2.0 * pi, USides::Periodic, true, false, false};
+  d.evaluate = [R, r](double u, double v) {
+    const double radial = R + r * std::cos(v);
+    return Point3{radial * std::cos(u), radial * std::sin(u), r * std::sin(v)};
+  };
+  d.proven_reach_bound = std::min(r, R - r);
+  return chart(std::move(d));
+}
+
+std::unique_ptr<Surface> make_sphere(SpecParameters& p) {
+  const double R = p.real("radius", 1.0, 1e-6, kBig);
+  return make_sphere_chart(R, p.finish("sphere"));
+}
+
+std::unique_ptr<Surface> make_torus(SpecParameters& p) {
+  const double R = p.real("major", 1.0, 1e-6, kBig);
+  const double r = p.real("minor", 0.4, 1e-6, kBig);
+  if (!(r < R)) p.fail("minor must be smaller than major");
+  return make_torus_chart(R, r, p.finish("torus"));
+}
+
+std::unique_ptr<Surface> make_heightfield(SpecParameters& p) {
+  const double A = p.real("amplitude", 0.2, 0.0, kBig);
+  const double w = p.real("frequency", 2.0, 0.0, kBig);
+  const double R = p.real("radius", 1.0, 1e-6, kBig);
+  ChartDefinition d;
+  d.name = p.finish("heightfield");
+  d.truth = connected_surface_truth(true, 0, 1);
+  d.domain = {0.0, 2.0 * pi, 0.0, R, USides::Periodic, false, true, false};
+  d.evaluate = [A, w](double t, double r) {
+    const double x = r * std::cos(t), y = r * std::sin(t);
+    return Point3{x, y, A * std::cos(w * x) * std::cos(w * y)};
+  };
+  return chart(std::move(d));
+}
+
+/// Unit directions of the hole centres on a sphere: the octahedron's vertices (±z, ±x, ±y)
+/// for up to 6 holes, a Fibonacci spiral beyond; all turned by a fixed rotation so that no
+/// centre sits on a pole of the latitude-longitude chart.
+std::vector<Point3> hole_directions(long holes) {
+  std::vector<Point3> dirs;
+  const Point3 octahedron[6] = {{0, 0, 1},  {0, 0, -1}, {1, 0, 0},
+                                {-1, 0, 0}, {0, 1, 0},  {0, -1, 0}};
+  for (long i = 0; i < holes; ++i) {
+    if (holes <= 6) {
+      dirs.push_back(octahedron[i]);
+    } else {
+      const double z = 1.0 - (2.0 * static_cast<double>(i) + 1.0) / static_cast<double>(holes);
+      const double phi = static_cast<double>(i) * pi * (3.0 - std::sqrt(5.0));
+      const double s = std::sqrt(1.0 - z * z);
+      dirs.push_back({s * std::cos(phi), s * std::sin(phi), z});
+    }
+  }
+  // Rotation by 0.3 rad about the unit axis (1, 2, 3)/√14 (Rodrigues).
+  const Point3 axis = normalized({1.0, 2.0, 3.0});
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  for (auto& v : dirs) v = c * v + s * cross(axis, v) + (1.0 - c) * dot(axis, v) * axis;
+  return dirs;
+}
+
+std::unique_ptr<Surface> make_sphere_holes(SpecParameters& p) {
+  const long h = p.integer("holes", 3, 1, 64);
+  const double R = p.real("radius", 1.0, 1e-6, kBig);
+  const auto dirs = hole_directions(h);
+  double delta = pi;  // smallest angle between two hole centres
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    for (std::size_t j = i + 1; j < dirs.size(); ++j) {
+      delta = std::min(delta, std::acos(std::clamp(dot(dirs[i], dirs[j]), -1.0, 1.0)));
+    }
+  }
+  const double a = p.real("angle", std::min(0.5, delta / 3.0), 0.01, pi / 2.0);
+  if (!(2.0 * a < delta)) {
+    p.fail("angle must be below half the smallest angle between hole centres (" +
+           format_number(delta / 2.0) + ")");
+  }
+  TrimmedDefinition d;
+  d.name = p.finish("sphere-holes");
+  d.truth = connected_surface_truth(true, 0, h);
+  d.base = make_sphere_chart(R, "sphere:radius=" + format_number(R));
+  for (const auto& v : dirs) d.holes.push_back({R * v, 2.0 * R * std::sin(a / 2.0)});
+  d.exact_area = 4.0 * pi * R * R - static_cast<double>(h) * 2.0 * pi * R * R * (1.0 - std::cos(a));
+  d.proven_reach_bound = R / 2.0 * std::min(std::sin(a), std::sin((delta - 2.0 * a) / 2.0));
+  return std::make_unique<TrimmedSurface>(std::move(d));
+}
+
+std::unique_ptr<Surface> torus_holes(long h, double R, double r, double hole_radius,
+                                     std::string name) {
+  TrimmedDefinition d;
+  d.name = std::move(name);
+  d.truth = connected_surface_truth(true, 1, h);
+  d.base = make_torus_chart(R, r, "torus:major=" + format_number(R) + ",minor=" + format_number(r));
+  for (long j = 0; j < h; ++j) {
+    const double u = 2.0 * pi * static_cast<double>(j) / static_cast<double>(h) + 0.1;
+    d.holes.push_back({{(R + r) * std::cos(u), (R + r) * std::sin(u), 0.0}, hole_radius});
+  }
+  return std::make_unique<TrimmedSurface>(std::move(d));
+}
+
+std::unique_ptr<Surface> make_torus_holes(SpecParameters& p) {
+  const long h = p.integer("holes", 2, 1, 16);
+  const double R = p.real("major", 1.0, 1e-6, kBig);
+  const double r = p.real("minor", 0.4, 1e-6, kBig);
+  if (!(r < R)) p.fail("minor must be smaller than major");
+  // Centres on the outer equator, chord spacing 2(R + r) sin(π/h): radius below a third of it,
+  // and below the tube radius so that each ball cuts one disk.
+  const double spacing = h == 1 ? 2.0 * (R + r) : 2.0 * (R + r) * std::sin(pi / double(h));
+  const double fallback = std::min({0.6 * r, spacing / 3.0});
+  const double hole = p.real("hole_radius", fallback, 1e-6, kBig);
+  if (!(hole < r && 2.0 * hole < spacing)) {
+    p.fail("hole_radius must be below minor and below half the spacing of the holes");
+  }
+  return torus_holes(h, R, r, hole, p.finish("torus-holes"));
+}
+
+/// The genus-g implicit surface: a smooth union (log-sum-exp, smoothing k) of g tori of radii
+/// (1, 0.35) centred on the x-axis at spacing 2.3, so that consecutive tubes overlap in one
+/// region (core circles 0.3 apart, less than twice the tube radius).
+std::unique_ptr<ImplicitSurface> genus_surface(long g, const std::string& name) {
+  constexpr double R = 1.0, r = 0.35, spacing = 2.3, k = 0.1;
+  ImplicitDefinition d;
+  d.name = name;
+  d.truth = connected_surface_truth(true, g, 0);
+  d.function = [g](const Point3& x) {
+    double m = std::numeric_limits<double>::infinity();
+    std::vector<double> t(static_cast<std::size_t>(g));
+    for (long i = 0; i < g; ++i) {
+      const double dx = x[0] - spacing * static_cast<double>(i);
+      const double q = std::sqrt(dx * dx + x[1] * x[1]) - R;
+      t[static_cast<std::size_t>(i)] = q * q + x[2] * x[2] - r * r;
+      m = std::min(m, t[static_cast<std::size_t>(i)]);
+    }
+    double sum = 0.0;
+    for (const double ti : t) sum += std::exp(-(ti - m) / k);
+    return m - k * std::log(sum);
+  };
+  const double margin = 0.3;
+  d.box = {
+      Point3{-R - r - margin, -R - r - margin, -r - margin},
+      Point3{spacing * static_cast<double>(g - 1) + R + r + margin, R + r + margin, r + margin}};
+  d.sampling_resolution = static_cast<std::size_t>(40 * g);
+  return std::make_unique<ImplicitSurface>(std::move(d));
+}
+
+std::unique_ptr<Surface> make_genus_holes(SpecParameters& p) {
+  const long g = p.integer("genus", 2, 0, 6);
+  const long h = p.integer("holes", 1, 0, 24);
+  const std::string name = p.finish("genus-holes");
+  if (h > 4 * std::max(g, 1L)) p.fail("at most 4 holes per handle");
+  if (g == 0 && h == 0) return make_sphere_chart(1.0, name);
+  if (g == 0) {
+    const std::string holes = "holes=" + std::to_string(h);
+    SpecParameters inner("sphere-holes:" + holes, "sphere-holes", holes);
+    return make_sphere_holes(inner);
+  }
+  if (g == 1 && h == 0) return make_torus_chart(1.0, 0.4, name);
+  if (g == 1) return torus_holes(h, 1.0, 0.4, 0.24, name);
+  if (h == 0) return genus_surface(g, name);
+  std::shared_ptr<ImplicitSurface> base =
+      genus_surface(g, "genus-holes:genus=" + std::to_string(g) + ",holes=0");
+  // Holes on the tubes, away from the junctions (which are at angles 0 and π): at the angles
+  // ±π/2 of each torus, on top (z > 0) and then bottom.
+  TrimmedDefinition d;
+  d.name = name;
+  d.truth = connected_surface_truth(true, g, h);
+  for (long j = 0; j < h; ++j) {
+    const long torus = j % g;
+    const long slot = j / g;  // 0..3
+    const double angle = (slot % 2 == 0 ? 0.5 : 1.5) * pi;
+    const double z = slot < 2 ? 0.35 : -0.35;
+    const Point3 guess{2.3 * static_cast<double>(torus) + std::cos(angle), std::sin(angle), z};
+    d.holes.push_back({base->project(guess), 0.2});
+  }
+  d.base = std::move(base);
+  return std::make_unique<TrimmedSurface>(std::move(d));
+}
+
+std::unique_ptr<Surface> make_genus2(SpecParameters& p) {
+  return genus_surface(2, p.finish("genus2"));
+}
+
+struct Registered {
+  CatalogEntry entry;
+  Factory factory;
+};
+
+const std::vector<Registered>& registry() {
+  static const std::vector<Registered> r = {
+      {{"disk", "radius=1", "flat disk of the given radius"}, make_disk},
+      {{"cap", "radius=1,angle=1.2", "spherical cap, polar angle ≤ π/2"}, make_cap},
+      {{"annulus", "inner=0.5,outer=1", "flat annulus"}, make_annulus},
+      {{"cylinder", "radius=1,height=2", "open circular cylinder (2 boundary circles)"},
+       make_cylinder},
+      {{"band", "twists=1,radius=1,width=0.3",
+        "band with k half-twists: k odd Möbius-type (boundary a T(2,k) torus knot), k even "
+        "annulus (boundary linking number k/2)"},
+       [](SpecParameters& p) { return band(p, std::nullopt); }},
+      {{"moebius", "radius=1,width=0.3", "Möbius band (band with 1 half-twist)"},
+       [](SpecParameters& p) { return band(p, 1); }},
+      {{"sphere-holes", "holes=3,radius=1,angle=0.5", "sphere minus h spherical caps"},
+       make_sphere_holes},
+      {{"torus-holes", "holes=2,major=1,minor=0.4,hole_radius=0.24",
+        "torus minus h disks cut by balls on the outer equator"},
+       make_torus_holes},
+      {{"genus-holes", "genus=2,holes=1",
+        "genus-g surface (g tori smoothly joined; implicit for g ≥ 2) minus h disks"},
+       make_genus_holes},
+      {{"heightfield", "amplitude=0.2,frequency=2,radius=1",
+        "graph of A cos(ωx) cos(ωy) over a disk"},
+       make_heightfield},
+      {{"sphere", "radius=1", "round sphere (closed)"}, make_sphere},
+      {{"torus", "major=1,minor=0.4", "torus of revolution (closed)"}, make_torus},
+      {{"genus2", "", "closed genus-2 surface (two tori smoothly joined, implicit)"}, make_genus2},
+  };
+  return r;
+}
+
+}  // namespace
+
+std::unique_ptr<Surface> make_surface(std::string_view spec) {
+  const auto colon = spec.find(':');
+  const std::string name(spec.substr(0, colon));
+  const std::string_view parameters =
+      colon == std::string_view::npos ? std::string_view{} : spec.substr(colon + 1);
+  for (const auto& r : registry()) {
+    if (r.entry.name == name) {
+      SpecParameters p(std::string(spec), name, parameters);
+      return r.factory(p);
+    }
+  }
+  std::string names;
+  for (const auto& r : registry()) names += (names.empty() ? "" : ", ") + r.entry.name;
+  throw InputError("unknown surface '" + name + "' (valid: " + names + ")");
+}
+
+const std::vector<CatalogEntry>& list_surfaces() {
+  static const std::vector<CatalogEntry> entries = [] {
+    std::vector<CatalogEntry> e;
+    for (const auto& r : registry()) e.push_back(r.entry);
+    return e;
+  }();
+  return entries;
+}
+
+}  // namespace isopeel::generators

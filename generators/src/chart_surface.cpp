@@ -1,0 +1,305 @@
+/// \file chart_surface.cpp
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <isopeel/generators/chart_surface.hpp>
+#include <isopeel/generators/nearest_neighbours.hpp>
+#include <isopeel/generators/random.hpp>
+#include <isopeel/generators/reach.hpp>
+#include <isopeel/verify/errors.hpp>
+
+#include "vec3.hpp"
+
+namespace isopeel::generators {
+
+using namespace detail;
+
+namespace {
+constexpr std::size_t kGuessU = 96;
+constexpr std::size_t kGuessV = 48;
+constexpr double kGaussNodes[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563,
+                                   0.8611363115940526};
+constexpr double kGaussWeights[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
+                                     0.3478548451374538};
+}  // namespace
+
+ChartSurface::ChartSurface(ChartDefinition definition) : def_(std::move(definition)) {
+  const auto& d = def_.domain;
+  if (!(d.u1 > d.u0) || !(d.v1 > d.v0)) {
+    throw InputError(def_.name + ": empty parameter rectangle");
+  }
+  // Area by composite Gauss-Legendre quadrature; the area-element bound on the same nodes
+  // plus the cell corners.
+  constexpr std::size_t cells = 64;
+  const double hu = (d.u1 - d.u0) / cells;
+  const double hv = (d.v1 - d.v0) / cells;
+  double area = 0.0;
+  double jmax = 0.0;
+  for (std::size_t i = 0; i < cells; ++i) {
+    for (std::size_t j = 0; j < cells; ++j) {
+      for (int a = 0; a < 4; ++a) {
+        for (int b = 0; b < 4; ++b) {
+          const double u = d.u0 + hu * (static_cast<double>(i) + 0.5 + 0.5 * kGaussNodes[a]);
+          const double v = d.v0 + hv * (static_cast<double>(j) + 0.5 + 0.5 * kGaussNodes[b]);
+          Point3 su, sv;
+          derivatives(u, v, su, sv);
+          const double jac = norm(cross(su, sv));
+          area += kGaussWeights[a] * kGaussWeights[b] * jac;
+          jmax = std::max(jmax, jac);
+        }
+      }
+    }
+  }
+  area_ = area * hu * hv / 4.0;
+  for (std::size_t i = 0; i <= cells; ++i) {
+    for (std::size_t j = 0; j <= cells; ++j) {
+      Point3 su, sv;
+      derivatives(d.u0 + hu * static_cast<double>(i), d.v0 + hv * static_cast<double>(j), su, sv);
+      jmax = std::max(jmax, norm(cross(su, sv)));
+    }
+  }
+  jacobian_bound_ = 1.05 * jmax;
+
+  // Initial guesses for closest_point: the exact points of a 96×48 parameter grid.
+  std::vector<Point3> points;
+  points.reserve((kGuessU + 1) * (kGuessV + 1));
+  for (std::size_t i = 0; i <= kGuessU; ++i) {
+    for (std::size_t j = 0; j <= kGuessV; ++j) {
+      const Parameters p{d.u0 + (d.u1 - d.u0) * static_cast<double>(i) / kGuessU,
+                         d.v0 + (d.v1 - d.v0) * static_cast<double>(j) / kGuessV};
+      guess_parameters_.push_back(p);
+      points.push_back(evaluate(p.u, p.v));
+    }
+  }
+  Point3 lo = points.front(), hi = points.front();
+  for (const auto& p : points) {
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+    }
+  }
+  const double margin = 0.05 * std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  for (int k = 0; k < 3; ++k) {
+    lo[k] -= margin;
+    hi[k] += margin;
+  }
+  box_ = {lo, hi};
+  guess_grid_ = std::make_shared<const PointGrid>(points);
+}
+
+void ChartSurface::derivatives(double u, double v, Point3& su, Point3& sv) const {
+  const auto& d = def_.domain;
+  const double hu = 1e-6 * (d.u1 - d.u0);
+  const double hv = 1e-6 * (d.v1 - d.v0);
+  // Central differences; at a side that is not identified, one-sided (still O(h²)).
+  const bool u_open = d.u_sides == USides::Open;
+  double ua = u - hu, ub = u + hu;
+  if (u_open) {
+    ua = std::max(ua, d.u0);
+    ub = std::min(ub, d.u1);
+  }
+  double va = v - hv, vb = v + hv;
+  if (!d.v_periodic) {
+    va = std::max(va, d.v0);
+    vb = std::min(vb, d.v1);
+  }
+  su = (1.0 / (ub - ua)) * (evaluate(ub, v) - evaluate(ua, v));
+  sv = (1.0 / (vb - va)) * (evaluate(u, vb) - evaluate(u, va));
+}
+
+Point3 ChartSurface::normal(double u, double v) const {
+  const auto& d = def_.domain;
+  Point3 su, sv;
+  derivatives(u, v, su, sv);
+  Point3 n = cross(su, sv);
+  const double scale = norm(su) * norm(sv);
+  if (norm(n) <= 1e-9 * std::max(scale, 1e-300)) {
+    // A pole: the normal is the limit from inside; the area element vanishes there.
+    const double step = 1e-4 * (d.v1 - d.v0);
+    const double vin = v - d.v0 < d.v1 - v ? v + step : v - step;
+    derivatives(u, vin, su, sv);
+    n = cross(su, sv);
+  }
+  return normalized(n);
+}
+
+ChartSurface::Parameters ChartSurface::wrap(Parameters p) const {
+  const auto& d = def_.domain;
+  const double pu = d.u1 - d.u0;
+  if (d.u_sides == USides::Open) {
+    p.u = std::clamp(p.u, d.u0, d.u1);
+  } else {
+    const double turns = std::floor((p.u - d.u0) / pu);
+    p.u -= turns * pu;
+    if (p.u >= d.u1) p.u = d.u0;  // rounding
+    if (d.u_sides == USides::Twisted && static_cast<long long>(turns) % 2 != 0) {
+      p.v = d.v0 + d.v1 - p.v;
+    }
+  }
+  const double pv = d.v1 - d.v0;
+  if (d.v_periodic) {
+    p.v -= std::floor((p.v - d.v0) / pv) * pv;
+    if (p.v >= d.v1) p.v = d.v0;
+  } else {
+    p.v = std::clamp(p.v, d.v0, d.v1);
+  }
+  return p;
+}
+
+bool ChartSurface::on_boundary(const Parameters& p) const {
+  const auto& d = def_.domain;
+  const double tu = 1e-12 * (d.u1 - d.u0);
+  const double tv = 1e-12 * (d.v1 - d.v0);
+  if (d.u_sides == USides::Open && (p.u <= d.u0 + tu || p.u >= d.u1 - tu)) return true;
+  if (!d.v_periodic) {
+    if (!d.pole_at_v0 && p.v <= d.v0 + tv) return true;
+    if (!d.pole_at_v1 && p.v >= d.v1 - tv) return true;
+  }
+  return false;
+}
+
+ClosestPoint ChartSurface::closest_point(const Point3& query) const {
+  const auto& d = def_.domain;
+  Parameters p = guess_parameters_[guess_grid_->nearest(query)];
+  auto cost_of = [&](const Parameters& q) {
+    const Point3 r = evaluate(q.u, q.v) - query;
+    return dot(r, r);
+  };
+  double cost = cost_of(p);
+  double lambda = 1e-3;
+  const double tu = 1e-13 * (d.u1 - d.u0);
+  const double tv = 1e-13 * (d.v1 - d.v0);
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    Point3 su, sv;
+    derivatives(p.u, p.v, su, sv);
+    const Point3 r = evaluate(p.u, p.v) - query;
+    const double a = dot(su, su), b = dot(su, sv), c = dot(sv, sv);
+    const double gu = dot(su, r), gv = dot(sv, r);
+    // Sides that are not identified are constraints: a coordinate at its bound whose
+    // descent direction points outward is held fixed (projected Levenberg-Marquardt).
+    const bool u_open = d.u_sides == USides::Open;
+    const bool hold_u = u_open && ((p.u <= d.u0 + tu && gu > 0) || (p.u >= d.u1 - tu && gu < 0));
+    const bool hold_v =
+        !d.v_periodic && ((p.v <= d.v0 + tv && gv > 0) || (p.v >= d.v1 - tv && gv < 0));
+    const double a_damped = a + lambda * a + 1e-30;
+    const double c_damped = c + lambda * c + 1e-30;
+    double du = 0.0, dv = 0.0;
+    if (hold_u && hold_v) {
+      break;
+    } else if (hold_u) {
+      dv = -gv / c_damped;
+    } else if (hold_v) {
+      du = -gu / a_damped;
+    } else {
+      const double det = a_damped * c_damped - b * b;
+      if (std::abs(det) < 1e-300) {
+        du = -gu / a_damped;
+        dv = -gv / c_damped;
+      } else {
+        du = (-gu * c_damped + gv * b) / det;
+        dv = (-gv * a_damped + gu * b) / det;
+      }
+    }
+    const Parameters trial = wrap({p.u + du, p.v + dv});
+    const double trial_cost = cost_of(trial);
+    if (trial_cost <= cost) {
+      const bool converged = cost - trial_cost <= 1e-28 + 1e-20 * cost &&
+                             std::abs(du) <= 1e-13 * (d.u1 - d.u0) &&
+                             std::abs(dv) <= 1e-13 * (d.v1 - d.v0);
+      p = trial;
+      cost = trial_cost;
+      lambda = std::max(lambda / 4.0, 1e-12);
+      if (converged) break;
+    } else {
+      lambda *= 8.0;
+      if (lambda > 1e12) break;
+    }
+  }
+  ClosestPoint result;
+  result.point = evaluate(p.u, p.v);
+  result.normal = normal(p.u, p.v);
+  result.distance = distance(result.point, query);
+  result.on_boundary = on_boundary(p);
+  return result;
+}
+
+double ChartSurface::reach_lower_bound() const {
+  if (def_.proven_reach_bound) return *def_.proven_reach_bound;
+  std::call_once(reach_once_, [this] { numeric_reach_ = 0.5 * estimate_reach(*this); });
+  return numeric_reach_;
+}
+
+SurfacePoint ChartSurface::random_point(Engine& engine) const {
+  const auto& d = def_.domain;
+  for (;;) {
+    const double u = uniform(engine, d.u0, d.u1);
+    const double v = uniform(engine, d.v0, d.v1);
+    const double accept = uniform01(engine);
+    Point3 su, sv;
+    derivatives(u, v, su, sv);
+    if (accept * jacobian_bound_ < norm(cross(su, sv))) return {evaluate(u, v), normal(u, v)};
+  }
+}
+
+ReferenceMesh ChartSurface::reference_mesh(std::size_t resolution) const {
+  if (resolution < 8) {
+    throw InputError(def_.name + ": reference mesh resolution must be at least 8, got " +
+                     std::to_string(resolution));
+  }
+  const auto& d = def_.domain;
+  // Lengths of the two parameter directions, along the middle lines.
+  auto length = [&](bool along_u) {
+    double total = 0.0;
+    Point3 previous{};
+    for (int k = 0; k <= 64; ++k) {
+      const double t = k / 64.0;
+      const Point3 x = along_u ? evaluate(d.u0 + t * (d.u1 - d.u0), 0.5 * (d.v0 + d.v1))
+                               : evaluate(0.5 * (d.u0 + d.u1), d.v0 + t * (d.v1 - d.v0));
+      if (k > 0) total += distance(x, previous);
+      previous = x;
+    }
+    return total;
+  };
+  const std::size_t nu = resolution;
+  const double ratio = length(false) / std::max(length(true), 1e-300);
+  const std::size_t nv =
+      std::max<std::size_t>(4, static_cast<std::size_t>(std::lround(ratio * double(nu))));
+
+  // Grid node (i, j), i ∈ [0, nu], j ∈ [0, nv], to its vertex after the identifications.
+  const std::size_t cols = d.u_sides == USides::Open ? nu + 1 : nu;
+  const std::size_t rows = d.v_periodic ? nv : nv + 1;
+  std::vector<std::int64_t> id(cols * rows, -1);
+  ReferenceMesh mesh;
+  std::int64_t pole0 = -1, pole1 = -1;
+  auto vertex = [&](std::size_t i, std::size_t j) -> verify::VertexId {
+    if (i == nu && d.u_sides != USides::Open) {
+      i = 0;
+      if (d.u_sides == USides::Twisted) j = nv - j;
+    }
+    if (j == nv && d.v_periodic) j = 0;
+    const double u = d.u0 + (d.u1 - d.u0) * static_cast<double>(i) / static_cast<double>(nu);
+    const double v = d.v0 + (d.v1 - d.v0) * static_cast<double>(j) / static_cast<double>(nv);
+    std::int64_t* slot = &id[i * rows + j];
+    if (j == 0 && d.pole_at_v0) slot = &pole0;
+    if (j == nv && d.pole_at_v1) slot = &pole1;
+    if (*slot < 0) {
+      *slot = static_cast<std::int64_t>(mesh.positions.size());
+      mesh.positions.push_back(evaluate(u, v));
+    }
+    return static_cast<verify::VertexId>(*slot);
+  };
+  for (std::size_t i = 0; i < nu; ++i) {
+    for (std::size_t j = 0; j < nv; ++j) {
+      const auto a = vertex(i, j), b = vertex(i + 1, j), c = vertex(i + 1, j + 1),
+                 e = vertex(i, j + 1);
+      for (const verify::Triangle& t : {verify::Triangle{a, b, c}, verify::Triangle{a, c, e}}) {
+        if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) mesh.complex.triangles.push_back(t);
+      }
+    }
+  }
+  mesh.complex.vertex_count = mesh.positions.size();
+  return mesh;
+}
+
+}  // namespace isopeel::generators

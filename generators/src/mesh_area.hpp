@@ -1,0 +1,23 @@
+#pragma once
+/// \file mesh_area.hpp
+/// Sum of triangle areas of a reference mesh (internal helper).
+
+#include <isopeel/generators/surface.hpp>
+
+#include "vec3.hpp"
+
+namespace isopeel::generators::detail {
+
+[[nodiscard]] inline double triangle_area(const Point3& a, const Point3& b, const Point3& c) {
+  return 0.5 * norm(cross(b - a, c - a));
+}
+
+[[nodiscard]] inline double mesh_area(const ReferenceMesh& mesh) {
+  double total = 0.0;
+  for (const auto& t : mesh.complex.triangles) {
+    total += triangle_area(mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]]);
+  }
+  return total;
+}
+
+}  // namespace isopeel::generators::detail

@@ -1,0 +1,134 @@
+/// \file reach.cpp
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <utility>
+
+#include <isopeel/generators/nearest_neighbours.hpp>
+#include <isopeel/generators/reach.hpp>
+
+#include "vec3.hpp"
+
+namespace isopeel::generators {
+
+using namespace detail;
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+struct DenseSample {
+  std::vector<Point3> points;
+  std::vector<Point3> normals;
+  std::vector<bool> on_boundary;
+  std::vector<Point3> conormals;  ///< outward, in the tangent plane (boundary points only)
+  std::vector<Point3> tangents;   ///< of ∂Σ (boundary points only)
+};
+
+DenseSample dense_sample(const Surface& surface, std::size_t resolution) {
+  const auto mesh = surface.reference_mesh(resolution);
+  DenseSample s;
+  s.points = mesh.positions;
+  const std::size_t n = s.points.size();
+  s.normals.resize(n);
+  for (std::size_t i = 0; i < n; ++i) s.normals[i] = surface.closest_point(s.points[i]).normal;
+  // Boundary edges: edges in exactly one triangle, with that triangle's third vertex.
+  std::map<std::pair<verify::VertexId, verify::VertexId>, std::pair<int, verify::VertexId>> edges;
+  for (const auto& t : mesh.complex.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const auto a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
+      auto& entry = edges[{std::min(a, b), std::max(a, b)}];
+      ++entry.first;
+      entry.second = c;
+    }
+  }
+  s.on_boundary.assign(n, false);
+  s.conormals.assign(n, Point3{});
+  s.tangents.assign(n, Point3{});
+  std::vector<std::vector<verify::VertexId>> boundary_neighbours(n);
+  std::vector<verify::VertexId> inner_vertex(n, 0);
+  for (const auto& [edge, entry] : edges) {
+    if (entry.first != 1) continue;
+    boundary_neighbours[edge.first].push_back(edge.second);
+    boundary_neighbours[edge.second].push_back(edge.first);
+    inner_vertex[edge.first] = entry.second;
+    inner_vertex[edge.second] = entry.second;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (boundary_neighbours[i].size() != 2) continue;
+    s.on_boundary[i] = true;
+    const Point3 t =
+        normalized(s.points[boundary_neighbours[i][1]] - s.points[boundary_neighbours[i][0]]);
+    Point3 c = normalized(cross(s.normals[i], t));
+    if (dot(c, s.points[inner_vertex[i]] - s.points[i]) > 0.0) c = -1.0 * c;
+    s.tangents[i] = t;
+    s.conormals[i] = c;
+  }
+  return s;
+}
+
+/// Federer ratio |v|² / (2 dist(v, Tan(Σ, x))) for the sample point i and v = y − x.
+double surface_ratio(const DenseSample& s, std::size_t i, const Point3& v) {
+  const double vv = dot(v, v);
+  const double vn = dot(v, s.normals[i]);
+  double dist2 = vn * vn;
+  if (s.on_boundary[i]) {
+    const double vc = dot(v, s.conormals[i]);
+    if (vc > 0.0) dist2 += vc * vc;  // v leaves the tangent half-plane
+  }
+  return dist2 > 0.0 ? vv / (2.0 * std::sqrt(dist2)) : kInfinity;
+}
+
+}  // namespace
+
+ReachEstimate estimate_reach_parts(const Surface& surface, const ReachOptions& options) {
+  const DenseSample s = dense_sample(surface, options.resolution);
+  ReachEstimate result;
+  result.points = s.points.size();
+
+  // reach(∂Σ): all pairs of boundary points, tangent-line distance.
+  std::vector<std::size_t> boundary;
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    if (s.on_boundary[i]) boundary.push_back(i);
+  }
+  result.boundary_points = boundary.size();
+  result.boundary_reach = kInfinity;
+  for (const auto i : boundary) {
+    for (const auto j : boundary) {
+      if (i == j) continue;
+      const Point3 v = s.points[j] - s.points[i];
+      const Point3 off_line = v - dot(v, s.tangents[i]) * s.tangents[i];
+      const double d = norm(off_line);
+      if (d > 0.0) result.boundary_reach = std::min(result.boundary_reach, dot(v, v) / (2.0 * d));
+    }
+  }
+
+  // reach(Σ): ratio ≥ |v|/2, so only pairs closer than 2 × (current best) can lower the
+  // answer. Grow the search radius until it exceeds twice the best ratio found.
+  const auto box = surface.bounding_box();
+  const double diagonal = distance(box[0], box[1]);
+  const PointGrid grid(s.points);
+  double cap = result.boundary_reach / 2.0;  // only values below the boundary term matter
+  double radius = std::min(8.0 * grid.cell_size(), 2.0 * cap);
+  double best = kInfinity;
+  for (;;) {
+    for (std::size_t i = 0; i < s.points.size(); ++i) {
+      grid.for_each_within(s.points[i], radius, [&](std::size_t j) {
+        if (j != i) best = std::min(best, surface_ratio(s, i, s.points[j] - s.points[i]));
+      });
+    }
+    const double needed = 2.0 * std::min(best, cap);
+    if (needed <= radius || radius >= 2.0 * diagonal) break;
+    radius = std::min(needed * 1.0001, 2.0 * diagonal);
+  }
+  result.surface_reach = best;
+  result.rho = std::min(result.surface_reach, result.boundary_reach / 2.0);
+  return result;
+}
+
+double estimate_reach(const Surface& surface, const ReachOptions& options) {
+  return estimate_reach_parts(surface, options).rho;
+}
+
+}  // namespace isopeel::generators

@@ -1,0 +1,54 @@
+/// \file sample_quality.cpp
+#include <algorithm>
+#include <limits>
+
+#include <isopeel/generators/nearest_neighbours.hpp>
+#include <isopeel/generators/reach.hpp>
+#include <isopeel/generators/sample_quality.hpp>
+#include <isopeel/verify/errors.hpp>
+
+#include "vec3.hpp"
+
+namespace isopeel::generators {
+
+SampleQuality measure_sample(const Surface& surface, const std::vector<Point3>& points,
+                             const QualityOptions& options) {
+  if (points.size() < 2) {
+    throw InputError("sample of " + surface.name() + ": need at least 2 points to measure, got " +
+                     std::to_string(points.size()));
+  }
+  SampleQuality q;
+  q.points = points.size();
+  q.rho = surface.reach_lower_bound();
+  q.rho_proven = surface.reach_bound_is_proven();
+
+  const auto nn = nearest_neighbour_distances(points);
+  q.max_nearest_neighbour = *std::max_element(nn.begin(), nn.end());
+  q.min_nearest_neighbour = *std::min_element(nn.begin(), nn.end());
+  q.nearest_neighbour_ratio = q.min_nearest_neighbour > 0.0
+                                  ? q.max_nearest_neighbour / q.min_nearest_neighbour
+                                  : std::numeric_limits<double>::infinity();
+
+  q.evaluation_points = options.evaluation_points != 0
+                            ? options.evaluation_points
+                            : std::max<std::size_t>(16 * points.size(), 20000);
+  const PointGrid grid(points);
+  Engine engine(options.evaluation_seed);
+  for (std::size_t i = 0; i < q.evaluation_points; ++i) {
+    const Point3 x = surface.random_point(engine).point;
+    q.coverage_radius =
+        std::max(q.coverage_radius, detail::distance(x, grid.point(grid.nearest(x))));
+  }
+  q.epsilon = q.coverage_radius / q.rho;
+  if (options.estimate_reach) {
+    q.rho_estimate = estimate_reach(surface);
+    q.epsilon_estimate = q.coverage_radius / *q.rho_estimate;
+  }
+  q.alpha = options.alpha.value_or(6.0 * q.max_nearest_neighbour);
+  q.six_epsilon_rho = 6.0 * q.coverage_radius;
+  q.window_upper = std::min(12.0 * q.coverage_radius, q.rho / 2.0);
+  q.in_window = q.six_epsilon_rho < q.alpha && q.alpha <= q.window_upper;
+  return q;
+}
+
+}  // namespace isopeel::generators

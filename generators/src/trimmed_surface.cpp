@@ -1,0 +1,146 @@
+/// \file trimmed_surface.cpp
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include <isopeel/generators/reach.hpp>
+#include <isopeel/generators/trimmed_surface.hpp>
+#include <isopeel/verify/errors.hpp>
+
+#include "mesh_area.hpp"
+#include "vec3.hpp"
+
+namespace isopeel::generators {
+
+using namespace detail;
+
+TrimmedSurface::TrimmedSurface(TrimmedDefinition definition) : def_(std::move(definition)) {
+  if (!def_.base) throw InputError(def_.name + ": no base surface");
+  for (const auto& h : def_.holes) {
+    if (!(h.radius > 0.0)) throw InputError(def_.name + ": hole radius must be positive");
+  }
+}
+
+Point3 TrimmedSurface::onto_circle(Point3 x, const Hole& hole) const {
+  for (int k = 0; k < 12; ++k) {
+    x = hole.center + hole.radius * normalized(x - hole.center);
+    x = def_.base->closest_point(x).point;
+  }
+  return x;
+}
+
+ClosestPoint TrimmedSurface::closest_point(const Point3& query) const {
+  ClosestPoint base = def_.base->closest_point(query);
+  const Hole* inside = nullptr;
+  for (const auto& h : def_.holes) {
+    if (distance(base.point, h.center) < h.radius) inside = &h;
+  }
+  if (inside == nullptr) return base;
+  const Hole& hole = *inside;
+  Point3 y = onto_circle(base.point, hole);
+  for (int iteration = 0; iteration < 40; ++iteration) {
+    const Point3 n = def_.base->closest_point(y).normal;
+    const Point3 t = normalized(cross(n, y - hole.center));
+    const double step = dot(query - y, t);
+    y = onto_circle(y + step * t, hole);
+    if (std::abs(step) < 1e-13) break;
+  }
+  ClosestPoint result;
+  result.point = y;
+  result.normal = def_.base->closest_point(y).normal;
+  result.distance = distance(y, query);
+  result.on_boundary = true;
+  return result;
+}
+
+double TrimmedSurface::area() const {
+  if (def_.exact_area) return *def_.exact_area;
+  std::call_once(area_once_, [this] { area_ = mesh_area(reference_mesh(384)); });
+  return area_;
+}
+
+double TrimmedSurface::reach_lower_bound() const {
+  if (def_.proven_reach_bound) return *def_.proven_reach_bound;
+  std::call_once(reach_once_, [this] { numeric_reach_ = 0.5 * estimate_reach(*this); });
+  return numeric_reach_;
+}
+
+SurfacePoint TrimmedSurface::random_point(Engine& engine) const {
+  for (;;) {
+    const SurfacePoint p = def_.base->random_point(engine);
+    const bool removed = std::any_of(def_.holes.begin(), def_.holes.end(), [&](const Hole& h) {
+      return distance(p.point, h.center) < h.radius;
+    });
+    if (!removed) return p;
+  }
+}
+
+ReferenceMesh TrimmedSurface::reference_mesh(std::size_t resolution) const {
+  ReferenceMesh mesh = def_.base->reference_mesh(resolution);
+  for (const auto& hole : def_.holes) {
+    const auto level = [&](const Point3& x) {
+      const Point3 d = x - hole.center;
+      return dot(d, d) - hole.radius * hole.radius;  // < 0: removed
+    };
+    std::vector<double> g(mesh.positions.size());
+    for (std::size_t i = 0; i < g.size(); ++i) g[i] = level(mesh.positions[i]);
+    std::unordered_map<std::uint64_t, verify::VertexId> cut;
+    const auto cut_vertex = [&](verify::VertexId a, verify::VertexId b) {
+      const std::uint64_t key = (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
+      const auto it = cut.find(key);
+      if (it != cut.end()) return it->second;
+      // Bisection for the sphere crossing on the chord, then onto the circle.
+      Point3 in = mesh.positions[a], out = mesh.positions[b];
+      if (g[a] >= 0.0) std::swap(in, out);
+      for (int k = 0; k < 50; ++k) {
+        const Point3 mid = 0.5 * (in + out);
+        (level(mid) < 0.0 ? in : out) = mid;
+      }
+      mesh.positions.push_back(onto_circle(0.5 * (in + out), hole));
+      const auto id = static_cast<verify::VertexId>(mesh.positions.size() - 1);
+      cut.emplace(key, id);
+      return id;
+    };
+    std::vector<verify::Triangle> kept;
+    kept.reserve(mesh.complex.triangles.size());
+    for (const auto& t : mesh.complex.triangles) {
+      int removed = 0;
+      for (const auto v : t) removed += g[v] < 0.0 ? 1 : 0;
+      if (removed == 0) {
+        kept.push_back(t);
+      } else if (removed == 1 || removed == 2) {
+        // Rotate so that t[0] is the lone vertex (removed when removed == 1, kept otherwise).
+        int lone = 0;
+        for (int k = 0; k < 3; ++k) {
+          if ((g[t[k]] < 0.0) == (removed == 1)) lone = k;
+        }
+        const auto a = t[lone], b = t[(lone + 1) % 3], c = t[(lone + 2) % 3];
+        const auto ab = cut_vertex(a, b), ac = cut_vertex(a, c);
+        if (removed == 1) {
+          kept.push_back({ab, b, c});
+          kept.push_back({ab, c, ac});
+        } else {
+          kept.push_back({a, ab, ac});
+        }
+      }
+    }
+    mesh.complex.triangles = std::move(kept);
+  }
+  // Drop the vertices no triangle uses any more.
+  std::vector<std::int64_t> remap(mesh.positions.size(), -1);
+  std::vector<Point3> positions;
+  for (auto& t : mesh.complex.triangles) {
+    for (auto& v : t) {
+      if (remap[v] < 0) {
+        remap[v] = static_cast<std::int64_t>(positions.size());
+        positions.push_back(mesh.positions[v]);
+      }
+      v = static_cast<verify::VertexId>(remap[v]);
+    }
+  }
+  mesh.positions = std::move(positions);
+  mesh.complex.vertex_count = mesh.positions.size();
+  return mesh;
+}
+
+}  // namespace isopeel::generators
