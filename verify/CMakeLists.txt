@@ -5,6 +5,8 @@ isopeel_library(verify SOURCES
   src/classification.cpp
   src/complex_analysis.cpp
   src/topology.cpp
+  src/orientation.cpp
+  src/expectation.cpp
   src/coincident_vertices.cpp
   src/polygon_mesh.cpp
   src/mesh_reader.cpp
@@ -26,6 +28,8 @@ if(ISOPEEL_BUILD_TESTS)
     tests/atomic_file_test.cpp
     tests/classification_test.cpp
     tests/topology_test.cpp
+    tests/orientation_test.cpp
+    tests/expectation_test.cpp
     tests/orientation_test.cpp
     tests/expectation_test.cpp
     LIBS isopeel::verify)

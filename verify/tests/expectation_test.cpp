@@ -1,0 +1,96 @@
+/// \file expectation_test.cpp
+/// compare_to_expectation() on reports built from complexes whose topology the test knows
+/// by construction (a 2 × 3 grid disk, a Möbius band, a disk + torus union).
+
+#include <gtest/gtest.h>
+
+#include <isopeel/verify/errors.hpp>
+#include <isopeel/verify/expectation.hpp>
+#include <isopeel/verify/topology.hpp>
+
+#include "surface_builders.hpp"
+
+namespace isopeel::verify {
+namespace {
+
+using nlohmann::json;
+using testing::Glue;
+using testing::grid;
+
+// Disk grid 2 × 3: V = 12, χ = 1, one boundary loop, genus 0.
+TEST(Expectation, MatchingSubsetHasNoMismatch) {
+  const auto report = to_json(topology(grid(2, 3, Glue::None, Glue::None)));
+  EXPECT_TRUE(compare_to_expectation(report, json::parse(R"({"vertices": 12,
+      "euler_characteristic": 1, "boundary_loops": 1, "genus": 0, "orientable": true,
+      "classification": "disk"})"))
+                  .empty());
+  EXPECT_TRUE(compare_to_expectation(report, json::object()).empty());
+  // Numbers compare by value.
+  EXPECT_TRUE(compare_to_expectation(report, json::parse(R"({"vertices": 12.0})")).empty());
+}
+
+TEST(Expectation, EachWrongKeyIsOneMismatch) {
+  const auto report = to_json(topology(grid(2, 3, Glue::None, Glue::None)));
+  const auto m = compare_to_expectation(
+      report, json::parse(R"({"boundary_loops": 2, "orientable": false, "faces": 12})"));
+  ASSERT_EQ(m.size(), 2U);  // faces = 2·2·3 = 12 is right
+  EXPECT_EQ(m[0].key, "boundary_loops");
+  EXPECT_EQ(m[0].expected, 2);
+  EXPECT_EQ(m[0].found, 1);
+  EXPECT_EQ(m[1].key, "orientable");
+  EXPECT_EQ(m[1].found, true);
+}
+
+// A Möbius band has crosscaps 1 and no genus: asking for a genus is a mismatch with null.
+TEST(Expectation, MissingReportKeyIsAMismatchWithNull) {
+  const auto report = to_json(topology(testing::band(2, 6, 1)));
+  const auto m = compare_to_expectation(report, json::parse(R"({"genus": 0, "crosscaps": 1})"));
+  ASSERT_EQ(m.size(), 1U);
+  EXPECT_EQ(m[0].key, "genus");
+  EXPECT_TRUE(m[0].found.is_null());
+}
+
+TEST(Expectation, UnknownKeyIsAnInputErrorNamingIt) {
+  const auto report = to_json(topology(grid(2, 3, Glue::None, Glue::None)));
+  try {
+    (void)compare_to_expectation(report, json::parse(R"({"gneus": 0})"));
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("gneus"), std::string::npos);
+  }
+  EXPECT_THROW((void)compare_to_expectation(report, json::array()), InputError);
+  EXPECT_THROW(
+      (void)compare_to_expectation(report, json::parse(R"({"per_component": [{"genuss": 1}]})")),
+      InputError);
+  // A key the report has is known even if topology does not produce it.
+  auto extended = report;
+  extended["file"] = "x.off";
+  EXPECT_TRUE(compare_to_expectation(extended, json::parse(R"({"file": "x.off"})")).empty());
+}
+
+// Disk + torus: the per_component list matches in any order, not with a wrong count or value.
+TEST(Expectation, PerComponentMatchesAsAnAssignment) {
+  const auto report = to_json(topology(testing::disjoint_union(
+      grid(2, 2, Glue::None, Glue::None), grid(3, 3, Glue::Straight, Glue::Straight))));
+  EXPECT_TRUE(compare_to_expectation(report, json::parse(R"({"per_component": [
+      {"classification": "disk", "genus": 0}, {"classification": "torus", "genus": 1}]})"))
+                  .empty());
+  EXPECT_TRUE(compare_to_expectation(report, json::parse(R"({"per_component": [
+      {"classification": "torus"}, {"classification": "disk"}]})"))
+                  .empty());
+  // The first entry fits both (the torus comes first: more faces), the second only the
+  // torus: a first-fit assignment fails, the augmenting one must not.
+  EXPECT_TRUE(compare_to_expectation(report, json::parse(R"({"per_component": [
+      {"orientable": true}, {"genus": 1}]})"))
+                  .empty());
+  EXPECT_EQ(compare_to_expectation(report, json::parse(R"({"per_component": [
+      {"genus": 1}, {"genus": 1}]})"))
+                .size(),
+            1U);
+  EXPECT_EQ(
+      compare_to_expectation(report, json::parse(R"({"per_component": [{"genus": 1}]})")).size(),
+      1U);
+}
+
+}  // namespace
+}  // namespace isopeel::verify
