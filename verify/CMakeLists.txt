@@ -30,7 +30,5 @@ if(ISOPEEL_BUILD_TESTS)
     tests/topology_test.cpp
     tests/orientation_test.cpp
     tests/expectation_test.cpp
-    tests/orientation_test.cpp
-    tests/expectation_test.cpp
     LIBS isopeel::verify)
 endif()
