@@ -32,3 +32,15 @@ if(ISOPEEL_BUILD_TESTS)
     tests/expectation_test.cpp
     LIBS isopeel::verify)
 endif()
+
+# Mesh and point I/O tests; the malformed corpus is read from the source tree.
+if(ISOPEEL_BUILD_TESTS)
+  isopeel_gtest(verify_io_tests LABELS verify SOURCES
+    tests/mesh_reader_test.cpp
+    tests/mesh_writer_test.cpp
+    tests/point_io_test.cpp
+    tests/malformed_test.cpp
+    LIBS isopeel::verify)
+  target_compile_definitions(verify_io_tests PRIVATE
+    ISOPEEL_IO_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data")
+endif()

@@ -244,7 +244,9 @@ Header parse_header(const std::string& source, std::string_view bytes) {
       header.elements.back().properties.push_back(std::move(property));
       continue;
     }
-    fail_at_line(source, number, "unknown PLY header line " + quote(keyword));
+    fail_at_line(source, number,
+                 "PLY header line starts with " + quote(keyword) +
+                     ", not with a header keyword (missing end_header?)");
   }
   if (!ended) {
     fail_at_line(source, lines.line_number(), "PLY header has no end_header line");
@@ -620,8 +622,8 @@ PolygonMesh read_ply(const std::string& source, std::string_view bytes) {
   Header header = parse_header(source, bytes);
   Element* vertex = nullptr;
   Element* face = nullptr;
-  const std::uint64_t vertex_count = assign_roles(source, header, vertex, face);
   check_counts_against_size(source, header, bytes.size() - header.body_offset);
+  const std::uint64_t vertex_count = assign_roles(source, header, vertex, face);
   PolygonMesh mesh;
   mesh.positions.resize(vertex_count);
   if (face) mesh.faces.resize(face->count);
