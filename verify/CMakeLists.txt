@@ -7,6 +7,7 @@ isopeel_library(verify SOURCES
   src/topology.cpp
   src/orientation.cpp
   src/expectation.cpp
+  src/homology.cpp
   src/coincident_vertices.cpp
   src/polygon_mesh.cpp
   src/mesh_reader.cpp
@@ -30,6 +31,7 @@ if(ISOPEEL_BUILD_TESTS)
     tests/topology_test.cpp
     tests/orientation_test.cpp
     tests/expectation_test.cpp
+    tests/homology_test.cpp
     LIBS isopeel::verify)
 endif()
 
