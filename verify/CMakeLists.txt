@@ -46,3 +46,41 @@ if(ISOPEEL_BUILD_TESTS)
   target_compile_definitions(verify_io_tests PRIVATE
     ISOPEEL_IO_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data")
 endif()
+
+# CGAL's data set (package libcgal-demo): a few meshes with holes, extracted at configure time
+# into the build folder (never committed). Without the archive the test is still built and
+# FAILS with a message naming the missing package.
+if(ISOPEEL_BUILD_TESTS)
+  set(ISOPEEL_CGAL_DATA_ARCHIVE /usr/share/doc/libcgal-dev/data.tar.gz)
+  set(ISOPEEL_CGAL_MESHES corner_with_hole cube-ouvert mech-holes-shark holes elephant-with-holes)
+  set(_cgal_data_dir ${CMAKE_CURRENT_BINARY_DIR}/cgal_data)
+  set(_cgal_data_present 0)
+  if(EXISTS ${ISOPEEL_CGAL_DATA_ARCHIVE})
+    set(_members "")
+    set(_missing FALSE)
+    foreach(_mesh IN LISTS ISOPEEL_CGAL_MESHES)
+      list(APPEND _members data/meshes/${_mesh}.off)
+      if(NOT EXISTS ${_cgal_data_dir}/data/meshes/${_mesh}.off)
+        set(_missing TRUE)
+      endif()
+    endforeach()
+    if(_missing)
+      file(MAKE_DIRECTORY ${_cgal_data_dir})
+      execute_process(COMMAND tar -xzf ${ISOPEEL_CGAL_DATA_ARCHIVE} ${_members}
+                      WORKING_DIRECTORY ${_cgal_data_dir} RESULT_VARIABLE _tar_result)
+      if(NOT _tar_result EQUAL 0)
+        message(WARNING "extracting ${_members} from ${ISOPEEL_CGAL_DATA_ARCHIVE} failed")
+      endif()
+    endif()
+    set(_cgal_data_present 1)
+  endif()
+  isopeel_gtest(verify_cgal_data_tests LABELS verify SOURCES
+    tests/cgal_data_test.cpp
+    LIBS isopeel::verify)
+  target_compile_definitions(verify_cgal_data_tests PRIVATE
+    ISOPEEL_CGAL_DATA_DIR="${_cgal_data_dir}/data/meshes"
+    ISOPEEL_CGAL_DATA_PRESENT=${_cgal_data_present})
+  # GCC 12 at -O1 (asan preset) reports a false maybe-uninitialized inside OpenMesh's
+  # PolyMesh property containers (std::vector<VectorT> copies) when inlined into this test.
+  target_compile_options(verify_cgal_data_tests PRIVATE -Wno-maybe-uninitialized)
+endif()
