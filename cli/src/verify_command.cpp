@@ -1,0 +1,191 @@
+/// \file verify_command.cpp
+/// `isopeel verify FILE...`: read each mesh as raw indexed faces, report its topology
+/// (verify/topology.hpp) as a table or JSON, and compare it with an expectation.
+
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <isopeel/verify/errors.hpp>
+#include <isopeel/verify/expectation.hpp>
+#include <isopeel/verify/mesh_reader.hpp>
+#include <isopeel/verify/polygon_mesh.hpp>
+#include <isopeel/verify/topology.hpp>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+
+namespace isopeel::cli {
+namespace {
+
+struct VerifyArguments {
+  std::vector<std::string> files;
+  std::string expect;
+  std::string expect_file;
+  bool json = false;
+  bool merge_coincident = false;
+};
+
+nlohmann::json parse_expectation(const std::string& text, const std::string& source) {
+  try {
+    nlohmann::json expected = nlohmann::json::parse(text);
+    if (!expected.is_object()) {
+      throw InputError(source + ": the expectation is not a JSON object");
+    }
+    return expected;
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(source + ": not valid JSON (" + std::string(e.what()) + ")");
+  }
+}
+
+std::optional<nlohmann::json> load_expectation(const VerifyArguments& args) {
+  if (!args.expect.empty()) return parse_expectation(args.expect, "--expect");
+  if (args.expect_file.empty()) return std::nullopt;
+  std::ifstream in(args.expect_file, std::ios::binary);
+  if (!in) throw InputError(args.expect_file + ": cannot open the expectation file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_expectation(text.str(), args.expect_file);
+}
+
+/// The full report of one file: topology plus the reader's counts.
+nlohmann::json report_of(const std::string& file, bool merge_coincident) {
+  const verify::PolygonMesh mesh = verify::read_polygon_mesh(file);
+  const verify::TriangulatedMesh triangulated = verify::to_triangle_complex(mesh, merge_coincident);
+  nlohmann::json j = verify::to_json(verify::topology(triangulated.complex));
+  j["file"] = file;
+  j["coincident_vertices"] = triangulated.coincident_vertices;
+  j["polygons_triangulated"] = triangulated.polygons_triangulated;
+  j["collapsed_triangles"] = triangulated.collapsed_triangles;
+  return j;
+}
+
+std::string text_of(const nlohmann::json& value) {
+  if (value.is_null()) return "(none)";
+  if (value.is_string()) return value.get<std::string>();
+  if (value.is_boolean()) return value.get<bool>() ? "yes" : "no";
+  return value.dump();
+}
+
+void print_table(std::ostream& out, const nlohmann::json& r) {
+  out << r["file"].get<std::string>() << ": " << r["classification"].get<std::string>() << '\n';
+  const char* rows[] = {"vertices",
+                        "edges",
+                        "faces",
+                        "euler_characteristic",
+                        "components",
+                        "boundary_edges",
+                        "boundary_loops",
+                        "boundary_cycles",
+                        "orientable",
+                        "manifold",
+                        "non_manifold_edges",
+                        "non_manifold_vertices",
+                        "genus",
+                        "crosscaps",
+                        "degenerate_faces",
+                        "duplicate_faces",
+                        "unreferenced_vertices",
+                        "coincident_vertices",
+                        "polygons_triangulated",
+                        "collapsed_triangles"};
+  for (const char* key : rows) {
+    if (!r.contains(key)) continue;
+    out << "  " << std::left << std::setw(24) << key << text_of(r[key]) << '\n';
+  }
+  if (r["per_component"].size() > 1) {
+    std::size_t i = 0;
+    for (const auto& c : r["per_component"]) {
+      out << "  component " << ++i << ": " << c["classification"].get<std::string>()
+          << "  (V=" << c["vertices"] << " E=" << c["edges"] << " F=" << c["faces"]
+          << " chi=" << c["euler_characteristic"] << " boundary loops=" << c["boundary_loops"]
+          << (c["orientable"].get<bool>() ? ", orientable" : ", non-orientable") << ")\n";
+    }
+  }
+}
+
+nlohmann::json mismatches_json(const std::vector<verify::Mismatch>& mismatches) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& m : mismatches) {
+    list.push_back({{"key", m.key}, {"expected", m.expected}, {"found", m.found}});
+  }
+  return list;
+}
+
+int run_verify(const VerifyArguments& args) {
+  const std::optional<nlohmann::json> expected = load_expectation(args);
+  if (expected) {
+    // Unknown keys are bad usage: reject them before reading any file.
+    nlohmann::json keys_only = verify::to_json(verify::TopologyReport{});
+    keys_only["file"] = "";
+    keys_only["collapsed_triangles"] = 0;
+    (void)verify::compare_to_expectation(keys_only, *expected);
+  }
+  int status = kExitOk;
+  for (const std::string& file : args.files) {
+    nlohmann::json report;
+    try {
+      report = report_of(file, args.merge_coincident);
+    } catch (const InputError& e) {
+      std::cout.flush();
+      std::cerr << "isopeel: " << e.what() << '\n';
+      status = kExitBadInput;
+      continue;
+    }
+    std::vector<verify::Mismatch> mismatches;
+    if (expected) mismatches = verify::compare_to_expectation(report, *expected);
+    if (!mismatches.empty() && status == kExitOk) status = kExitCheckFailed;
+    if (args.json) {
+      if (expected) {
+        report["expectation_met"] = mismatches.empty();
+        report["mismatches"] = mismatches_json(mismatches);
+      }
+      std::cout << report.dump() << '\n';
+      continue;
+    }
+    print_table(std::cout, report);
+    if (expected) {
+      if (mismatches.empty()) std::cout << "  expectation: met\n";
+      for (const auto& m : mismatches) {
+        std::cout << "  MISMATCH " << m.key << ": expected " << m.expected.dump() << ", found "
+                  << m.found.dump() << '\n';
+      }
+    }
+  }
+  return status;
+}
+
+}  // namespace
+
+void add_verify_command(CLI::App& app, CommandContext& context) {
+  auto args = std::make_shared<VerifyArguments>();
+  auto* cmd = app.add_subcommand(
+      "verify",
+      "Report the topology of meshes (OFF, PLY, OBJ, STL) read as raw indexed faces: V, E, F, "
+      "Euler characteristic, boundary loops, orientability (non-orientable and non-manifold "
+      "input included), genus or crosscaps, and the surface's name; optionally compare with "
+      "an expectation. Exit 0 all as expected, 1 a mismatch, 2 an unreadable file or bad "
+      "option.");
+  cmd->add_option("files", args->files, "mesh files")->required();
+  auto* expect = cmd->add_option(
+      "--expect", args->expect,
+      R"(expected values as a JSON object of report keys, e.g. '{"genus":0,"boundary_loops":1}')");
+  auto* expect_file =
+      cmd->add_option("--expect-file", args->expect_file, "the expectation JSON in a file");
+  expect->excludes(expect_file);
+  cmd->add_flag("--json", args->json,
+                "one JSON object per file and line: the report, \"file\" and the reader's "
+                "counts (with --expect also \"expectation_met\" and \"mismatches\")");
+  cmd->add_flag("--merge-coincident", args->merge_coincident,
+                "merge vertex records with exactly equal coordinates before the analysis");
+  cmd->callback([args, &context] { context.exit_status = run_verify(*args); });
+}
+
+}  // namespace isopeel::cli
