@@ -4,6 +4,7 @@ add_executable(isopeel
   src/main.cpp
   src/demo_command.cpp
   src/verify_command.cpp
+  src/sample_command.cpp
 )
 isopeel_target_defaults(isopeel)
 target_compile_definitions(isopeel PRIVATE ISOPEEL_VERSION="${PROJECT_VERSION}")

@@ -10,11 +10,15 @@ isopeel_library(generators SOURCES
   src/reach.cpp
   src/sampler.cpp
   src/sample_quality.cpp
+  src/polygon_word.cpp
 )
 target_link_libraries(isopeel_generators PUBLIC isopeel::verify Eigen3::Eigen)
 
 if(ISOPEEL_BUILD_TESTS)
   isopeel_gtest(generators_tests LABELS generators SOURCES
     tests/catalog_test.cpp
+    tests/geometry_test.cpp
+    tests/sampler_test.cpp
+    tests/polygon_word_test.cpp
     LIBS isopeel::generators)
 endif()

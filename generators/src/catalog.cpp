@@ -364,7 +364,7 @@ std::unique_ptr<ImplicitSurface> genus_surface(long g, const std::string& name) 
   d.box = {
       Point3{-R - r - margin, -R - r - margin, -r - margin},
       Point3{spacing * static_cast<double>(g - 1) + R + r + margin, R + r + margin, r + margin}};
-  d.sampling_resolution = static_cast<std::size_t>(40 * g);
+  d.sampling_resolution = static_cast<std::size_t>(24 * g + 16);
   return std::make_unique<ImplicitSurface>(std::move(d));
 }
 

@@ -216,6 +216,46 @@ ClosestPoint ChartSurface::closest_point(const Point3& query) const {
       if (lambda > 1e12) break;
     }
   }
+  // Polish: the cost |S − q|² cannot resolve tangential errors below ~1e-8 |S − q| in
+  // double precision, the gradient can; take Gauss-Newton steps while the projected gradient
+  // (tangential residual) shrinks.
+  const auto tangential = [&](const Parameters& q, Point3& su, Point3& sv) {
+    derivatives(q.u, q.v, su, sv);
+    const Point3 r = evaluate(q.u, q.v) - query;
+    double gu = dot(su, r), gv = dot(sv, r);
+    const bool u_open = d.u_sides == USides::Open;
+    if (u_open && ((q.u <= d.u0 + tu && gu > 0) || (q.u >= d.u1 - tu && gu < 0))) gu = 0.0;
+    if (!d.v_periodic && ((q.v <= d.v0 + tv && gv > 0) || (q.v >= d.v1 - tv && gv < 0))) {
+      gv = 0.0;
+    }
+    return std::array<double, 2>{gu, gv};
+  };
+  for (int iteration = 0; iteration < 8; ++iteration) {
+    Point3 su, sv;
+    const auto g = tangential(p, su, sv);
+    const double size =
+        std::hypot(g[0] / std::max(norm(su), 1e-300), g[1] / std::max(norm(sv), 1e-300));
+    if (size == 0.0) break;
+    const double a = dot(su, su), b = dot(su, sv), c = dot(sv, sv);
+    double du = 0.0, dv = 0.0;
+    if (g[0] == 0.0) {
+      dv = -g[1] / c;
+    } else if (g[1] == 0.0) {
+      du = -g[0] / a;
+    } else {
+      const double det = a * c - b * b;
+      if (!(std::abs(det) > 1e-300)) break;
+      du = (-g[0] * c + g[1] * b) / det;
+      dv = (-g[1] * a + g[0] * b) / det;
+    }
+    const Parameters trial = wrap({p.u + du, p.v + dv});
+    Point3 tu2, tv2;
+    const auto gt = tangential(trial, tu2, tv2);
+    const double trial_size =
+        std::hypot(gt[0] / std::max(norm(tu2), 1e-300), gt[1] / std::max(norm(tv2), 1e-300));
+    if (!(trial_size < size)) break;
+    p = trial;
+  }
   ClosestPoint result;
   result.point = evaluate(p.u, p.v);
   result.normal = normal(p.u, p.v);

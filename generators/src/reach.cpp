@@ -24,12 +24,14 @@ struct DenseSample {
   std::vector<bool> on_boundary;
   std::vector<Point3> conormals;  ///< outward, in the tangent plane (boundary points only)
   std::vector<Point3> tangents;   ///< of ∂Σ (boundary points only)
+  std::vector<verify::Triangle> triangles;
 };
 
 DenseSample dense_sample(const Surface& surface, std::size_t resolution) {
   const auto mesh = surface.reference_mesh(resolution);
   DenseSample s;
   s.points = mesh.positions;
+  s.triangles = mesh.complex.triangles;
   const std::size_t n = s.points.size();
   s.normals.resize(n);
   for (std::size_t i = 0; i < n; ++i) s.normals[i] = surface.closest_point(s.points[i]).normal;
@@ -87,6 +89,19 @@ ReachEstimate estimate_reach_parts(const Surface& surface, const ReachOptions& o
   ReachEstimate result;
   result.points = s.points.size();
 
+  // Pairs closer than a third of the median edge length are skipped: their ratio is
+  // dominated by position errors (an error δ off Σ changes |v|²/(2|v·n|) by ~δ/|v|² in
+  // relative terms) and carries no information beyond the pairs at mesh spacing.
+  std::vector<double> lengths;
+  for (const auto& t : s.triangles) {
+    for (int k = 0; k < 3; ++k)
+      lengths.push_back(distance(s.points[t[k]], s.points[t[(k + 1) % 3]]));
+  }
+  std::nth_element(lengths.begin(),
+                   lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2),
+                   lengths.end());
+  const double too_close = lengths.empty() ? 0.0 : lengths[lengths.size() / 2] / 3.0;
+
   // reach(∂Σ): all pairs of boundary points, tangent-line distance.
   std::vector<std::size_t> boundary;
   for (std::size_t i = 0; i < s.points.size(); ++i) {
@@ -98,6 +113,7 @@ ReachEstimate estimate_reach_parts(const Surface& surface, const ReachOptions& o
     for (const auto j : boundary) {
       if (i == j) continue;
       const Point3 v = s.points[j] - s.points[i];
+      if (norm(v) < too_close) continue;
       const Point3 off_line = v - dot(v, s.tangents[i]) * s.tangents[i];
       const double d = norm(off_line);
       if (d > 0.0) result.boundary_reach = std::min(result.boundary_reach, dot(v, v) / (2.0 * d));
@@ -115,7 +131,8 @@ ReachEstimate estimate_reach_parts(const Surface& surface, const ReachOptions& o
   for (;;) {
     for (std::size_t i = 0; i < s.points.size(); ++i) {
       grid.for_each_within(s.points[i], radius, [&](std::size_t j) {
-        if (j != i) best = std::min(best, surface_ratio(s, i, s.points[j] - s.points[i]));
+        const Point3 v = s.points[j] - s.points[i];
+        if (j != i && norm(v) >= too_close) best = std::min(best, surface_ratio(s, i, v));
       });
     }
     const double needed = 2.0 * std::min(best, cap);

@@ -25,7 +25,7 @@ struct QualityOptions {
   /// Also estimate ρ numerically (estimate_reach) and report ε with it.
   bool estimate_reach = false;
   /// α to judge; default 6 × the largest nearest-neighbour distance (PEEL's default).
-  std::optional<double> alpha;
+  std::optional<double> alpha = std::nullopt;
 };
 
 struct SampleQuality {
