@@ -9,4 +9,5 @@ add_executable(isopeel
 isopeel_target_defaults(isopeel)
 target_compile_definitions(isopeel PRIVATE ISOPEEL_VERSION="${PROJECT_VERSION}")
 target_link_libraries(isopeel PRIVATE isopeel::verify CLI11::CLI11)
+target_link_libraries(isopeel PRIVATE isopeel::generators)  # sample
 install(TARGETS isopeel RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
