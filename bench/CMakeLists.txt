@@ -1,11 +1,5 @@
 # Benchmarks: Google Benchmark executables and timing CLIs (never run by ctest).
 
-# peel_bench: stage timings of `isopeel peel` vs CGAL's Delaunay and advancing-front
-# reconstruction, peak RSS per forked measurement (docs/performance.md).
-add_executable(peel_bench peel_bench.cpp)
-isopeel_target_defaults(peel_bench)
-target_link_libraries(peel_bench PRIVATE isopeel::reference CGAL::CGAL)
-
 # parse_bench: read_polygon_mesh throughput (MB/s) on a generated ≥ 5M-triangle mesh in binary
 # PLY, ascii PLY, OFF and OBJ.
 find_package(benchmark REQUIRED)
