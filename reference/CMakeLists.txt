@@ -11,6 +11,7 @@ isopeel_library(reference SOURCES
   src/sequence_io.cpp
   src/flatness.cpp
   src/compatibility.cpp
+  src/sequence_validation.cpp
 )
 target_link_libraries(isopeel_reference PUBLIC isopeel::verify PRIVATE CGAL::CGAL CGAL::TBB_support)
 
@@ -23,5 +24,6 @@ if(ISOPEEL_BUILD_TESTS)
     tests/sequence_io_test.cpp
     tests/flatness_test.cpp
     tests/compatibility_test.cpp
+    tests/sequence_validation_test.cpp
     LIBS isopeel::reference CGAL::CGAL CGAL::TBB_support)
 endif()
