@@ -92,7 +92,7 @@ TEST(Peel, TwoTetrahedraSharingATriangle) {
 // A 2-2-flat sliver (§3.3): 0 and 2 low on the y axis, 1 and 3 high on the x axis. Looking
 // from above, the square 0,1,2,3 has diagonals 02 and 13: the sliver's dihedral angles are
 // π − O(h) at 02 and 13 and O(h) at the 4 square sides. We lift 3 a bit more than 1 so the
-// six angles are distinct; then each order's choice follows from the definitions:
+// two diagonals' angles differ; then each order's choice follows from the definitions:
 // top-down → the largest angle (one of the diagonals), bottom-up → the smallest (a side),
 // any → edge 01, the first edge in edges_of() order (every edge of a lone tet is peelable).
 TEST(Peel, SliverOrders) {

@@ -1,0 +1,65 @@
+#pragma once
+/// \file alpha_complex.hpp
+/// The α-complex C_α(P) (paper §2.1): the simplices of Del P whose dual Voronoi face meets
+/// the union of the closed α-balls B(p, α), p ∈ P; computed from one CGAL
+/// Delaunay_triangulation_3 with exact predicates (EPICK).
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <isopeel/reference/simplicial_complex.hpp>
+#include <isopeel/verify/complex.hpp>
+
+namespace isopeel::reference {
+
+/// Options of alpha_complex().
+struct AlphaComplexOptions {
+  /// α, the radius of the balls (NOT squared). Default: alpha_factor × the largest
+  /// nearest-neighbour distance of P (§5).
+  std::optional<double> alpha;
+  /// Used when `alpha` is not set. §5 uses 6.
+  double alpha_factor = 6.0;
+  /// Build the Delaunay triangulation with TBB (CGAL::Parallel_tag). Same complex (the
+  /// Delaunay triangulation of P is unique under CGAL's symbolic perturbation).
+  bool parallel = false;
+  /// Names the points in InputError messages (e.g. the file name).
+  std::string source = "points";
+};
+
+/// C_α(P) and what was learnt computing it.
+struct AlphaComplex {
+  /// C_α(P) over vertex ids = indices into P. Duplicate points are merged into the first
+  /// occurrence: later copies are not vertices of the complex.
+  SimplicialComplex3 complex;
+  double alpha = 0.0;                               ///< α used (radius)
+  double largest_nearest_neighbour_distance = 0.0;  ///< max over p of min ‖p − q‖, q ≠ p
+  std::size_t point_count = 0;                      ///< |P| as given
+  std::size_t duplicate_points = 0;                 ///< points equal to an earlier point (merged)
+  std::size_t delaunay_cells = 0;                   ///< finite cells of Del P
+  double delaunay_seconds = 0.0;                    ///< wall time: Delaunay triangulation
+  double classify_seconds = 0.0;                    ///< wall time: classifying the simplices
+  double complex_seconds = 0.0;                     ///< wall time: building SimplicialComplex3
+};
+
+/// Computes C_α(P). Membership is CGAL's alpha shape at parameter α² (CGAL's alpha is
+/// squared) in GENERAL mode, classes INTERIOR, REGULAR and SINGULAR, with CGAL's
+/// conventions on ties (a simplex whose radius² equals α² is in):
+///  - a finite cell is in iff compare_squared_radius_3(p, q, r, s, α²) != LARGER;
+///  - a facet is in iff one of its two cells is in, or it is Gabriel (neither opposite
+///    vertex strictly inside its smallest circumsphere, side_of_bounded_sphere_3) and its
+///    smallest-circumsphere radius² ≤ α²;
+///  - an edge is in iff one of its facets is in, or it is Gabriel (no vertex of its link
+///    strictly inside its diametral sphere) and its half-length² ≤ α²;
+///  - every vertex is in.
+/// α² is computed once as alpha * alpha in double and compared exactly.
+/// \throws InputError (message starting with options.source) when P has fewer than 4
+/// points, a NaN or infinite coordinate, fewer than 4 distinct points, all points coplanar
+/// or collinear; or when α (or alpha_factor) is not finite and > 0.
+/// Complexity: expected O(n log n) for the Delaunay triangulation of well-spread points,
+/// then O(#cells) for the classification and O(m log m) for the complex (m simplices in it).
+[[nodiscard]] AlphaComplex alpha_complex(const std::vector<Point3>& points,
+                                         const AlphaComplexOptions& options = {});
+
+}  // namespace isopeel::reference
