@@ -14,9 +14,14 @@ namespace {
 std::filesystem::path temporary_beside(const std::filesystem::path& target) {
   static std::atomic<unsigned> counter{0};
   const auto folder = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
-  const std::string name = "." + target.stem().string() + ".isopeel-tmp-" +
-                           std::to_string(::getpid()) + "-" + std::to_string(counter++) +
-                           target.extension().string();
+  // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on `"." + std::string` at -O3.
+  std::string name = ".";
+  name += target.stem().string();
+  name += ".isopeel-tmp-";
+  name += std::to_string(::getpid());
+  name += '-';
+  name += std::to_string(counter++);
+  name += target.extension().string();
   return folder / name;
 }
 
