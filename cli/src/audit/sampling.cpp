@@ -1,0 +1,59 @@
+#include "sampling.hpp"
+#include <cmath>
+#include <string>
+
+#include <isopeel/generators/catalog.hpp>
+#include <isopeel/generators/sampler.hpp>
+#include <isopeel/verify/errors.hpp>
+
+#include "verdict.hpp"
+
+namespace isopeel::cli::audit {
+
+namespace {
+
+/// The sampler options of a sampler name: "poisson", "uniform", "varying", "noisy" or
+/// "noisy:SIGMA" (σ of the normal offset, absolute length; plain "noisy" is σ = 0).
+generators::SamplerOptions sampler_options(const std::string& sampler) {
+  generators::SamplerOptions options;
+  const auto colon = sampler.find(':');
+  options.kind = generators::parse_sampler_kind(sampler.substr(0, colon));
+  if (colon != std::string::npos) {
+    if (options.kind != generators::SamplerKind::Noisy) {
+      throw InputError("sampler '" + sampler + "': only noisy takes a parameter (noisy:SIGMA)");
+    }
+    const std::string value = sampler.substr(colon + 1);
+    std::size_t used = 0;
+    double sigma = -1;
+    try {
+      sigma = std::stod(value, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != value.size() || value.empty() || !std::isfinite(sigma) || sigma < 0) {
+      throw InputError("sampler '" + sampler + "': SIGMA must be a finite number ≥ 0");
+    }
+    options.noise = sigma;
+  }
+  return options;
+}
+
+}  // namespace
+
+void check_recipe(const Recipe& recipe) {
+  (void)generators::make_surface(recipe.surface);
+  (void)sampler_options(recipe.sampler);
+}
+
+PreparedSample prepare_sample(const AuditCase& audit_case) {
+  const auto surface = generators::make_surface(audit_case.recipe.surface);
+  auto options = sampler_options(audit_case.recipe.sampler);
+  options.n = audit_case.recipe.n;
+  options.seed = audit_case.seed;
+  PreparedSample prepared;
+  prepared.points = generators::sample(*surface, options).points;
+  prepared.truth = summary_of(generators::to_json(surface->truth()));
+  return prepared;
+}
+
+}  // namespace isopeel::cli::audit

@@ -1,0 +1,31 @@
+#pragma once
+/// \file sampling.hpp
+/// The sample and the truth of an audit case, from isopeel::generators.
+
+#include <vector>
+
+#include <isopeel/verify/complex.hpp>
+
+#include "audit_case.hpp"
+#include "case_result.hpp"
+
+namespace isopeel::cli::audit {
+
+/// The points given to every reconstructor of a case, and what they must reconstruct.
+struct PreparedSample {
+  std::vector<Point3> points;
+  TopologySummary truth;  ///< from generators' to_json(Surface::truth()), verify's keys
+};
+
+/// Checks, before any work, that the recipe's surface spec and sampler name are valid
+/// (generators' make_surface, sampler names "poisson", "uniform", "noisy", "varying").
+/// \throws InputError with generators' message (which lists the valid names).
+void check_recipe(const Recipe& recipe);
+
+/// Samples the case's surface: make_surface(recipe.surface), then generators' sample() with
+/// n = recipe.n, the case's seed and the recipe's sampler at generators' default parameters
+/// (noise level for "noisy", density variation for "varying"). Deterministic in the case.
+/// \throws InputError (bad recipe) or whatever the generator throws.
+[[nodiscard]] PreparedSample prepare_sample(const AuditCase& audit_case);
+
+}  // namespace isopeel::cli::audit

@@ -1,0 +1,3 @@
+#!/bin/sh
+# Fake reconstructor that crashes: the shell kills itself with SIGSEGV before writing anything.
+kill -SEGV $$

@@ -1,0 +1,3 @@
+#!/bin/sh
+# Fake reconstructor that succeeds (exit 0) but writes no mesh.
+exit 0

@@ -1,0 +1,325 @@
+/// `isopeel audit` as a user runs it (fake external reconstructors from tests/audit/, PEEL on
+/// an easy recipe, resuming), plus unit tests of the audit's parsing pieces.
+/// The fake reconstructors ignore their input, so the expected "found" numbers come from
+/// their fixed meshes (constructions stated in each script); the expected "truth" numbers
+/// come from the surfaces' constructions (Möbius band: one half-twisted strip, χ = 0, one
+/// boundary loop, non-orientable; disk: χ = 1, one boundary loop, orientable).
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <isopeel/verify/errors.hpp>
+
+#include "../cli/src/audit/audit_case.hpp"
+#include "../cli/src/audit/command_template.hpp"
+#include "../cli/src/audit/point_counts.hpp"
+#include "../cli/src/audit/process.hpp"
+#include "cli_config.hpp"
+#include "cli_runner.hpp"
+
+using isopeel::tests::isopeel_executable;
+using isopeel::tests::run_command;
+namespace audit = isopeel::cli::audit;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Single-quotes `text` for /bin/sh.
+std::string quote(const std::string& text) {
+  std::string q = "'";
+  for (const char c : text) {
+    if (c == '\'') {
+      q += "'\\''";
+    } else {
+      q += c;
+    }
+  }
+  return q + "'";
+}
+
+std::string script(const std::string& name) {
+  return std::string(ISOPEEL_AUDIT_SCRIPTS) + "/" + name;
+}
+
+/// A template running one of the fake scripts, the script path quoted inside the template.
+std::string fake(const std::string& name, const std::string& extra = "") {
+  return "sh '" + script(name) + "' {in} {out}" + (extra.empty() ? "" : " " + extra);
+}
+
+/// A fresh folder for one test.
+fs::path fresh_folder(const std::string& name) {
+  const auto folder =
+      fs::temp_directory_path() / ("isopeel-audit-test-" + std::to_string(::getpid()) + "-" + name);
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  return folder;
+}
+
+nlohmann::json read_json(const fs::path& path) {
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return nlohmann::json::parse(text);
+}
+
+/// The case of `report` run by `reconstructor` (exactly one expected).
+nlohmann::json case_of(const nlohmann::json& report, const std::string& reconstructor) {
+  nlohmann::json found;
+  int count = 0;
+  for (const auto& c : report.at("cases")) {
+    if (c.at("reconstructor") == reconstructor) {
+      found = c;
+      ++count;
+    }
+  }
+  EXPECT_EQ(count, 1) << reconstructor;
+  return found;
+}
+
+std::string audit_command(const fs::path& out, const std::string& rest) {
+  return isopeel_executable() + " audit -o " + quote(out.string()) + " " + rest;
+}
+
+}  // namespace
+
+// The annulus script's mesh is an annulus by construction (χ = 0, 2 boundary loops,
+// orientable); the input was a Möbius band (χ = 0, 1 loop, non-orientable).
+TEST(AuditExternal, WrongMeshIsReportedAsTopologyMismatchWithTheNumbers) {
+  const auto out = fresh_folder("wrong");
+  const auto templ = fake("annulus.sh");
+  const auto r = run_command(audit_command(
+      out, "--surfaces moebius --n 300 --seeds 1 --jobs 1 --reconstructor " + quote(templ)));
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const auto c = case_of(read_json(out / "audit.json"), templ);
+  EXPECT_FALSE(c.at("match").get<bool>());
+  EXPECT_EQ(c.at("failure"), "wrong topology");
+  EXPECT_EQ(c.at("expected").at("euler_characteristic"), 0);
+  EXPECT_EQ(c.at("expected").at("boundary_loops"), 1);
+  EXPECT_EQ(c.at("expected").at("orientable"), false);
+  EXPECT_EQ(c.at("found").at("euler_characteristic"), 0);
+  EXPECT_EQ(c.at("found").at("boundary_loops"), 2);
+  EXPECT_EQ(c.at("found").at("orientable"), true);
+  EXPECT_EQ(c.at("found").at("manifold"), true);
+  EXPECT_EQ(c.at("found").at("components"), 1);
+  EXPECT_EQ(c.at("triangles"), 8);  // the script's 8 faces
+  EXPECT_NE(c.at("detail").get<std::string>().find("boundary_loops: expected 1, found 2"),
+            std::string::npos)
+      << c.at("detail");
+  // The readable outputs exist and say the same.
+  EXPECT_NE(r.out.find("0/1"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(out / "audit.csv"));
+  std::ifstream md(out / "audit.md");
+  const std::string md_text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(md_text.find("wrong topology"), std::string::npos);
+}
+
+// Each fake script fails in a known way (see the scripts); one audit runs all four.
+TEST(AuditExternal, CrashesExitStatusNoOutputAndGarbageAreReportedAsSuch) {
+  const auto out = fresh_folder("failures");
+  const auto segv = fake("segv.sh");
+  const auto exit3 = fake("exit3.sh");
+  const auto silent = fake("silent.sh");
+  const auto garbage = fake("garbage.sh");
+  const auto r = run_command(audit_command(
+      out, "--surfaces disk --n 100 --seeds 1 --jobs 2 --reconstructor " + quote(segv) +
+               " --reconstructor " + quote(exit3) + " --reconstructor " + quote(silent) +
+               " --reconstructor " + quote(garbage)));
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const auto report = read_json(out / "audit.json");
+  EXPECT_EQ(report.at("cases").size(), 4U);
+
+  const auto c_segv = case_of(report, segv);
+  EXPECT_EQ(c_segv.at("failure"), "crash");
+  EXPECT_NE(c_segv.at("detail").get<std::string>().find("SIGSEGV"), std::string::npos);
+  EXPECT_TRUE(c_segv.at("found").is_null());
+
+  const auto c_exit3 = case_of(report, exit3);
+  EXPECT_EQ(c_exit3.at("failure"), "crash");
+  EXPECT_NE(c_exit3.at("detail").get<std::string>().find("exit status 3"), std::string::npos);
+  EXPECT_NE(c_exit3.at("detail").get<std::string>().find("giving up"), std::string::npos);
+
+  EXPECT_EQ(case_of(report, silent).at("failure"), "no output");
+  EXPECT_EQ(case_of(report, garbage).at("failure"), "unreadable output");
+  for (const auto& c : report.at("cases")) {
+    EXPECT_FALSE(c.at("match").get<bool>());
+    // The disk's truth, by construction: χ = 1, one boundary loop, orientable.
+    EXPECT_EQ(c.at("expected").at("euler_characteristic"), 1);
+    EXPECT_EQ(c.at("expected").at("boundary_loops"), 1);
+  }
+}
+
+// sleeper.sh waits on a background `sleep 60`; the timeout must kill both (the group).
+TEST(AuditExternal, TimeoutKillsTheWholeProcessGroup) {
+  const auto out = fresh_folder("timeout");
+  const auto templ = fake("sleeper.sh");
+  const auto r = run_command(audit_command(
+      out, "--surfaces disk --n 100 --seeds 1 --timeout 1 --reconstructor " + quote(templ)));
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const auto c = case_of(read_json(out / "audit.json"), templ);
+  EXPECT_EQ(c.at("failure"), "timeout");
+  // Direct check of the group kill with run_process: the grandchild writes its pid first.
+  const auto pid_file = out / "pid";
+  const auto result = audit::run_process(
+      {"sh", "-c", "sleep 60 & echo $! > '" + pid_file.string() + "'; wait"},
+      {.timeout_seconds = 0.5, .address_space_bytes = 0, .cpu_seconds = 0}, out / "log");
+  EXPECT_TRUE(result.timed_out);
+  std::ifstream in(pid_file);
+  long pid = 0;
+  ASSERT_TRUE(in >> pid);
+  // Dead (ESRCH) or a zombie waiting for its new parent to reap it; never still sleeping.
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string ignored, name, state;
+  if (stat >> ignored >> name >> state) {
+    EXPECT_EQ(state, "Z") << "sleep " << pid << " survived";
+  }
+}
+
+// A report folder whose name is a shell command must stay a file name: no shell runs.
+TEST(AuditExternal, PathsAreNeverInterpretedByAShell) {
+  const auto base = fresh_folder("inject");
+  const auto out = base / "a b;touch INJECTED;$(touch INJECTED2)";
+  const auto templ = fake("annulus.sh");
+  const auto r = run_command("cd " + quote(base.string()) + " && " +
+                             audit_command(out,
+                                           "--surfaces disk --n 100 --seeds 1 "
+                                           "--reconstructor " +
+                                               quote(templ)));
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_FALSE(fs::exists(base / "INJECTED"));
+  EXPECT_FALSE(fs::exists(base / "INJECTED2"));
+  // The annulus was read, so the paths reached the script intact.
+  EXPECT_EQ(case_of(read_json(out / "audit.json"), templ).at("found").at("boundary_loops"), 2);
+}
+
+// Resume: the second audit asks for 2 seeds; the first seed's case is in audit.json already,
+// so the script runs once more (its run counter goes from 1 to 2), and both cases are kept.
+TEST(AuditResume, SkipsCasesAlreadyInTheReportAndMerges) {
+  const auto out = fresh_folder("resume");
+  const auto counter = out / "runs.txt";
+  const auto templ = fake("annulus.sh", quote(counter.string()));
+  const auto args = "--surfaces disk --n 100 --reconstructor " + quote(templ);
+  ASSERT_EQ(run_command(audit_command(out / "report", args + " --seeds 1")).exit_status, 0);
+  const auto first = read_json(out / "report" / "audit.json");
+  ASSERT_EQ(first.at("cases").size(), 1U);
+  const auto r = run_command(audit_command(out / "report", args + " --seeds 2"));
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const auto second = read_json(out / "report" / "audit.json");
+  ASSERT_EQ(second.at("cases").size(), 2U);
+  std::ifstream in(counter);
+  const std::string runs((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(runs, "run\nrun\n");
+  // The kept case is the first audit's, unchanged (same seed, same seconds).
+  EXPECT_EQ(second.at("cases")[0], first.at("cases")[0]);
+  EXPECT_NE(second.at("cases")[0].at("seed"), second.at("cases")[1].at("seed"));
+}
+
+TEST(AuditCli, RequireMatchExitsOneOnAMismatchAndZeroWithout) {
+  const auto out = fresh_folder("require");
+  const auto args =
+      "--surfaces moebius --n 100 --seeds 1 --reconstructor " + quote(fake("annulus.sh"));
+  EXPECT_EQ(run_command(audit_command(out, args + " --require-match")).exit_status, 1);
+  EXPECT_EQ(run_command(audit_command(out, args)).exit_status, 0);
+}
+
+TEST(AuditCli, RecipeFileGivesFixedSeedsAndCounts) {
+  const auto out = fresh_folder("recipes");
+  {
+    std::ofstream f(out / "recipes.json");
+    f << R"([{"surface": "disk", "n": "0.2k", "seed": 42}, {"surface": "disk", "n": 150}])";
+  }
+  const auto templ = fake("annulus.sh");
+  const auto r = run_command(isopeel_executable() + " audit --recipes " +
+                             quote((out / "recipes.json").string()) + " --seeds 1 -o " +
+                             quote((out / "report").string()) + " --reconstructor " + quote(templ));
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const auto cases = read_json(out / "report" / "audit.json").at("cases");
+  ASSERT_EQ(cases.size(), 2U);
+  EXPECT_EQ(cases[0].at("n"), 150);  // sorted by n
+  EXPECT_EQ(cases[1].at("n"), 200);
+  EXPECT_EQ(cases[1].at("seed"), 42);  // the recipe's own seed
+  EXPECT_EQ(cases[0].at("seed"), audit::derived_seed({"disk", 150, "poisson", std::nullopt}, 0));
+}
+
+TEST(AuditCli, BadInputExitsTwoWithAMessageAndNoReport) {
+  const auto out = fresh_folder("bad");
+  const auto expect_bad = [&](const std::string& args, const std::string& message) {
+    const auto r = run_command(audit_command(out / "report", args));
+    EXPECT_EQ(r.exit_status, 2) << args;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(out / "report" / "audit.json")) << args;
+  };
+  expect_bad("--surfaces no-such-surface --n 100", "no-such-surface");
+  expect_bad("--surfaces disk --n 3", "--n");
+  expect_bad("--surfaces disk --n 10q", "--n");
+  expect_bad("--surfaces disk --n 100 --reconstructor 'sh x.sh {out}'", "{in}");
+  expect_bad("--surfaces disk --n 100 --reconstructor \"sh 'x.sh {in} {out}\"", "quote");
+  expect_bad("--surfaces disk --n 100 --seeds 0", "--seeds");
+  {
+    std::ofstream f(out / "bad.json");
+    f << R"([{"surface": "disk", "count": 100}])";
+  }
+  expect_bad("--recipes " + quote((out / "bad.json").string()), "count");
+}
+
+// ---- unit tests of the parsing pieces (expected values by the documented rules) ----
+
+TEST(AuditPointCounts, SuffixesScaleByPowersOfTen) {
+  EXPECT_EQ(audit::parse_point_count("2k", "--n"), 2000U);
+  EXPECT_EQ(audit::parse_point_count("10K", "--n"), 10000U);
+  EXPECT_EQ(audit::parse_point_count("1.5M", "--n"), 1500000U);
+  EXPECT_EQ(audit::parse_point_count("50000", "--n"), 50000U);
+  EXPECT_EQ(audit::parse_point_counts("2k,10k,50k", "--n"),
+            (std::vector<std::size_t>{2000, 10000, 50000}));
+  for (const char* bad : {"", "k", "1.2.3k", "1e3", "-5", "3", "1.0005k", "2k,", "inf"}) {
+    EXPECT_THROW((void)audit::parse_point_counts(bad, "--n"), isopeel::InputError) << bad;
+  }
+}
+
+TEST(AuditCommandTemplate, SplitsLikeAShellAndSubstitutesInsideWords) {
+  const auto t =
+      audit::parse_command_template(R"(my\ tool -x 'a b' "c \"d\"" --in={in} {out}.ply)");
+  EXPECT_EQ(t.words, (std::vector<std::string>{"my tool", "-x", "a b", "c \"d\"", "--in={in}",
+                                               "{out}.ply"}));
+  EXPECT_EQ(t.output_extension, ".ply");
+  const auto argv = audit::instantiate(t, "/w d/points.xyz", "/w d/mesh.ply");
+  EXPECT_EQ(argv[4], "--in=/w d/points.xyz");
+  EXPECT_EQ(argv[5], "/w d/mesh.ply");
+  // Default extension, and a path containing a placeholder's text is not substituted again.
+  const auto u = audit::parse_command_template("tool {in} {out}");
+  EXPECT_EQ(u.output_extension, ".off");
+  EXPECT_EQ(audit::instantiate(u, "/{out}/p.xyz", "/m.off"),
+            (std::vector<std::string>{"tool", "/{out}/p.xyz", "/m.off"}));
+  // Shell metacharacters are ordinary characters.
+  EXPECT_EQ(audit::parse_command_template("a;b {in} {out} | c").words,
+            (std::vector<std::string>{"a;b", "{in}", "{out}", "|", "c"}));
+  EXPECT_THROW((void)audit::parse_command_template("tool {in}"), isopeel::InputError);
+  EXPECT_THROW((void)audit::parse_command_template("tool '{in} {out}"), isopeel::InputError);
+  EXPECT_THROW((void)audit::parse_command_template("tool {in} {out}\\"), isopeel::InputError);
+}
+
+// derived_seed depends on the recipe and the index only (its documented definition), so
+// adding recipes never changes the samples of the others.
+TEST(AuditSeeds, DerivedSeedsDependOnlyOnTheRecipeAndIndex) {
+  const audit::Recipe a{"moebius", 2000, "poisson", std::nullopt};
+  const audit::Recipe b{"annulus", 2000, "poisson", std::nullopt};
+  const auto alone = audit::expand_cases({b}, 3);
+  const auto together = audit::expand_cases({a, b}, 3);
+  ASSERT_EQ(together.size(), 6U);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(together[3 + i].seed, alone[i].seed);
+  EXPECT_NE(together[0].seed, together[1].seed);
+  EXPECT_NE(together[0].seed, together[3].seed);
+  const audit::Recipe fixed{"disk", 100, "poisson", 7};
+  const auto cases = audit::expand_cases({fixed}, 5);
+  ASSERT_EQ(cases.size(), 1U);
+  EXPECT_EQ(cases[0].seed, 7U);
+}
+
+TEST(AuditSurfaceList, CommasInsideASpecStayInTheSpec) {
+  EXPECT_EQ(audit::split_surface_list("band:twists=3,scale=2,moebius,sphere-holes:holes=3"),
+            (std::vector<std::string>{"band:twists=3,scale=2", "moebius", "sphere-holes:holes=3"}));
+}
