@@ -6,3 +6,10 @@ find_package(benchmark REQUIRED)
 add_executable(parse_bench parse_bench.cpp)
 isopeel_target_defaults(parse_bench)
 target_link_libraries(parse_bench PRIVATE isopeel::verify benchmark::benchmark)
+
+# topology_bench: topology() and orient_consistently() throughput (triangles/s) on a generated
+# 5.1M-triangle annulus with 1600 holes, in grid order and randomly relabelled.
+find_package(benchmark REQUIRED)
+add_executable(topology_bench topology_bench.cpp)
+isopeel_target_defaults(topology_bench)
+target_link_libraries(topology_bench PRIVATE isopeel::verify benchmark::benchmark)

@@ -4,6 +4,7 @@
 
 #include "complex_analysis.hpp"
 #include <algorithm>
+#include <memory>
 #include <numeric>
 #include <string>
 #include <tuple>
@@ -11,22 +12,13 @@
 #include <isopeel/verify/classification.hpp>
 #include <isopeel/verify/errors.hpp>
 
+#include "large_array.hpp"
 #include "union_find.hpp"
 
 namespace isopeel::verify::detail {
 namespace {
 
 constexpr std::size_t kMaxFaces = std::size_t{1} << 30;  // 2F double-cover nodes fit in 31 bits
-
-/// What the vertex pass learns about one vertex v. Edges are counted at their smaller end.
-struct VertexStats {
-  std::uint32_t edges = 0;               ///< edges vw with w > v
-  std::uint32_t boundary_edges = 0;      ///< of those, in exactly one face
-  std::uint32_t non_manifold_edges = 0;  ///< of those, in more than two faces
-  bool referenced = false;               ///< in a kept face
-  bool non_manifold = false;             ///< link not a single path or cycle
-  bool on_boundary = false;              ///< has a boundary edge (either end)
-};
 
 /// A face of a vertex's star whose smallest vertex is that vertex: the other two, sorted.
 struct StarKey {
@@ -37,13 +29,20 @@ struct StarKey {
   }
 };
 
-/// One end of a boundary edge: the edge (face·3 + local index of the opposite corner) and
-/// the fan (link component) of the vertex it was seen from.
+/// One end of a boundary edge: the edge (face·3 + local index of the opposite corner), the
+/// vertex it was seen from and the fan (link component) of that vertex it lies in.
 struct BoundaryEnd {
   std::uint64_t edge;
+  VertexId vertex;
   std::uint32_t fan;
-  friend bool operator<(const BoundaryEnd& x, const BoundaryEnd& y) { return x.edge < y.edge; }
+  bool operator<(const BoundaryEnd& y) const { return edge < y.edge; }
 };
+
+/// Dense numbering of a small sorted-unique key set.
+template <class Key>
+std::uint32_t index_of(const std::vector<Key>& keys, const Key& key) {
+  return static_cast<std::uint32_t>(std::lower_bound(keys.begin(), keys.end(), key) - keys.begin());
+}
 
 template <class It>
 void sort_small(It first, It last) {
@@ -105,9 +104,11 @@ ComplexAnalysis analyse(const TriangleComplex& complex, bool with_face_data) {
   const std::size_t n = complex.vertex_count;
   const auto& tris = complex.triangles;
   const std::size_t face_count = tris.size();
-  if (face_count >= kMaxFaces) {
-    throw InputError("triangle complex: " + std::to_string(face_count) +
-                     " faces, more than the 2^30 - 1 the topology code handles");
+  if (face_count >= kMaxFaces || n >= (std::size_t{1} << 31)) {
+    throw InputError("triangle complex: " + std::to_string(face_count) + " faces and " +
+                     std::to_string(n) +
+                     " vertices, more than the 2^30 faces or 2^31 vertices the topology code "
+                     "handles");
   }
 
   ComplexAnalysis out;
@@ -117,14 +118,14 @@ ComplexAnalysis analyse(const TriangleComplex& complex, bool with_face_data) {
 
   // Corners grouped by vertex (counting sort, faces in increasing order within a vertex).
   // After the scatter, vertex v's corners are corners[offset[v], offset[v + 1]).
-  std::vector<std::uint32_t> offset(n + 2, 0);
+  LargeArray<std::uint32_t> offset(n + 2);
+  offset.fill(0);
   for (std::size_t f = 0; f < face_count; ++f) {
     const Triangle& t = tris[f];
-    for (const VertexId v : t) {
-      if (v >= n) {
-        throw InputError("triangle complex: face " + std::to_string(f) + " references vertex " +
-                         std::to_string(v) + ", but there are " + std::to_string(n) + " vertices");
-      }
+    if (t[0] >= n || t[1] >= n || t[2] >= n) {
+      const VertexId bad = t[0] >= n ? t[0] : (t[1] >= n ? t[1] : t[2]);
+      throw InputError("triangle complex: face " + std::to_string(f) + " references vertex " +
+                       std::to_string(bad) + ", but there are " + std::to_string(n) + " vertices");
     }
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
       status[f] = FaceStatus::Degenerate;
@@ -136,18 +137,20 @@ ComplexAnalysis analyse(const TriangleComplex& complex, bool with_face_data) {
     ++offset[t[2] + 2];
   }
   for (std::size_t v = 2; v < n + 2; ++v) offset[v] += offset[v - 1];
-  std::vector<std::uint32_t> corners(offset[n + 1]);
+  const std::size_t corner_count = offset[n + 1];
+  LargeArray<std::uint32_t> corners(corner_count);
   for (std::size_t f = 0; f < face_count; ++f) {
     if (status[f] == FaceStatus::Degenerate) continue;
     for (const VertexId v : tris[f]) corners[offset[v + 1]++] = static_cast<std::uint32_t>(f);
   }
 
+  // Per vertex, once its star is done: offset[v] becomes 1 + the number of edges vw with
+  // w > v (0: v is in no kept face), incidences[v] the number of (edge vw, face) pairs with
+  // w > v — over all vertices 3F, every face counted at its two edges' smaller ends.
+  LargeArray<std::uint32_t> incidences(n);
   UnionFind component_sets(n);
-  UnionFind boundary_sets(n);
-  UnionFind cover(2 * face_count);  // node 2f: face f as given; 2f + 1: f reversed
-  std::vector<VertexStats> stats(n);
-  std::vector<VertexId> fan_vertex;  // the vertex of each fan (link component)
-  fan_vertex.reserve(n);
+  ParityUnionFind cover(face_count);  // parity(f): f reversed relative to its set's root
+  std::vector<VertexId> non_manifold_vertices, non_manifold_edge_ends, odd_cycle_vertices;
   std::vector<BoundaryEnd> boundary_ends;
 
   std::vector<StarKey> star_keys;
@@ -155,40 +158,7 @@ ComplexAnalysis analyse(const TriangleComplex& complex, bool with_face_data) {
   std::vector<std::uint32_t> star, parent, fan_of_root;
   std::vector<std::pair<std::uint32_t, std::uint64_t>> pending_ends;  // (local face, edge)
 
-  for (std::size_t vi = 0; vi < n; ++vi) {
-    const auto v = static_cast<VertexId>(vi);
-    const std::uint32_t begin = offset[v];
-    const std::uint32_t end = offset[v + 1];
-    if (begin == end) continue;
-
-    // 1. Duplicates among the faces whose smallest vertex is v: every other face of v's star
-    //    has a smaller smallest vertex and was decided earlier.
-    star_keys.clear();
-    for (std::uint32_t c = begin; c < end; ++c) {
-      const std::uint32_t f = corners[c];
-      const Triangle& t = tris[f];
-      const VertexId lo = std::min({t[0], t[1], t[2]});
-      if (lo != v) continue;
-      const VertexId hi = std::max({t[0], t[1], t[2]});
-      star_keys.push_back({t[0] ^ t[1] ^ t[2] ^ lo ^ hi, hi, f});
-    }
-    if (star_keys.size() > 1) {
-      sort_small(star_keys.begin(), star_keys.end());
-      for (std::size_t i = 1; i < star_keys.size(); ++i) {
-        if (star_keys[i].b == star_keys[i - 1].b && star_keys[i].c == star_keys[i - 1].c) {
-          status[star_keys[i].face] = FaceStatus::Duplicate;
-          ++report.duplicate_faces;
-          if (with_face_data) {
-            out.duplicate_of[star_keys[i].face] =
-                out.duplicate_of[star_keys[i - 1].face] == kNoIndex
-                    ? star_keys[i - 1].face
-                    : out.duplicate_of[star_keys[i - 1].face];
-          }
-        }
-      }
-    }
-
-    // 2. The link of v: an edge w1w2 per kept face v w1 w2.
+  auto build_link = [&](std::uint32_t begin, std::uint32_t end, VertexId v) {
     star.clear();
     link.clear();
     for (std::uint32_t c = begin; c < end; ++c) {
@@ -201,13 +171,65 @@ ComplexAnalysis analyse(const TriangleComplex& complex, bool with_face_data) {
       link.push_back((std::uint64_t{t[(p + 1) % 3]} << 32) | local | 1U);  // f runs v→w
       link.push_back((std::uint64_t{t[(p + 2) % 3]} << 32) | local);       // f runs w→v
     }
-    if (star.empty()) continue;  // only left-out faces: unreferenced
-    VertexStats& s = stats[v];
-    s.referenced = true;
+  };
+
+  for (std::size_t vi = 0; vi < n; ++vi) {
+    const auto v = static_cast<VertexId>(vi);
+    const std::uint32_t begin = offset[v];
+    const std::uint32_t end = offset[v + 1];
+    if (begin == end) {
+      offset[v] = 0;  // in no face
+      continue;
+    }
+
+    // 1. The link of v (an edge w1w2 per kept face v w1 w2), and the faces whose smallest
+    //    vertex is v, among which duplicates are decided now: every other face of v's star
+    //    has a smaller smallest vertex and was decided earlier.
+    star_keys.clear();
+    star.clear();
+    link.clear();
+    for (std::uint32_t c = begin; c < end; ++c) {
+      const std::uint32_t f = corners[c];
+      if (status[f] != FaceStatus::Kept) continue;
+      const Triangle& t = tris[f];
+      const int p = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+      const VertexId w1 = t[(p + 1) % 3];
+      const VertexId w2 = t[(p + 2) % 3];
+      if (w1 > v && w2 > v) star_keys.push_back({std::min(w1, w2), std::max(w1, w2), f});
+      const auto local = static_cast<std::uint64_t>(star.size()) << 1;
+      star.push_back(f);
+      link.push_back((std::uint64_t{w1} << 32) | local | 1U);  // f runs v→w1
+      link.push_back((std::uint64_t{w2} << 32) | local);       // f runs w2→v
+    }
+    if (star_keys.size() > 1) {
+      sort_small(star_keys.begin(), star_keys.end());
+      bool found = false;
+      for (std::size_t i = 1; i < star_keys.size(); ++i) {
+        if (star_keys[i].b == star_keys[i - 1].b && star_keys[i].c == star_keys[i - 1].c) {
+          status[star_keys[i].face] = FaceStatus::Duplicate;
+          ++report.duplicate_faces;
+          found = true;
+          if (with_face_data) {
+            const std::uint32_t previous = star_keys[i - 1].face;
+            out.duplicate_of[star_keys[i].face] =
+                out.duplicate_of[previous] == kNoIndex ? previous : out.duplicate_of[previous];
+          }
+        }
+      }
+      if (found) build_link(begin, end, v);  // rare: without the duplicates
+    }
+    if (star.empty()) {
+      offset[v] = 0;  // only left-out faces: unreferenced
+      continue;
+    }
     sort_small(link.begin(), link.end());
     parent.resize(star.size());
     std::iota(parent.begin(), parent.end(), std::uint32_t{0});
     pending_ends.clear();
+    std::uint32_t edges_up = 0;
+    std::uint32_t incidences_up = 0;
+    bool non_manifold = false;
+    std::uint32_t v_root = component_sets.find(v);
 
     for (std::size_t g = 0; g < link.size();) {
       const auto w = static_cast<VertexId>(link[g] >> 32);
@@ -221,9 +243,8 @@ ComplexAnalysis analyse(const TriangleComplex& complex, bool with_face_data) {
         const std::uint32_t b = local_find(parent, other);
         if (a != b) parent[std::max(a, b)] = std::min(a, b);
       }
-      if (k > 2) s.non_manifold = true;
+      if (k > 2) non_manifold = true;
       if (k == 1) {
-        s.on_boundary = true;
         const std::uint32_t f = star[first];
         const Triangle& t = tris[f];
         const int p = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
@@ -232,88 +253,96 @@ ComplexAnalysis analyse(const TriangleComplex& complex, bool with_face_data) {
                                   std::uint64_t{f} * 3 + static_cast<std::uint64_t>(opposite));
       }
       if (w > v) {
-        ++s.edges;
-        component_sets.unite(v, w);
-        if (k == 1) {
-          ++s.boundary_edges;
-          boundary_sets.unite(v, w);
-        } else if (k == 2) {
+        ++edges_up;
+        incidences_up += static_cast<std::uint32_t>(k);
+        const std::uint32_t w_root = component_sets.find(w);
+        if (w_root != v_root) {
+          component_sets.unite(v_root, w_root);
+          v_root = std::min(v_root, w_root);
+        }
+        if (k == 2) {
           const std::uint32_t f1 = star[first];
           const auto f2 = star[static_cast<std::uint32_t>((link[g + 1] & 0xffffffffU) >> 1)];
-          const bool coherent = (link[g] & 1U) != (link[g + 1] & 1U);  // opposite directions
-          cover.unite(2 * f1, 2 * f2 + (coherent ? 0U : 1U));
-          cover.unite(2 * f1 + 1, 2 * f2 + (coherent ? 1U : 0U));
-        } else {
-          ++s.non_manifold_edges;
+          // Coherent (the faces run the edge in opposite directions): same sheet.
+          const std::uint32_t reversed = (link[g] & 1U) == (link[g + 1] & 1U) ? 1U : 0U;
+          if (!cover.unite(f1, f2, reversed)) odd_cycle_vertices.push_back(v);
+        } else if (k > 2) {
+          non_manifold_edge_ends.push_back(v);
         }
       }
       g = h;
     }
 
-    // Fans: the connected components of the link, numbered globally.
+    // Fans: the connected components of the link.
     fan_of_root.assign(star.size(), kNoIndex);
-    std::size_t fans_here = 0;
+    std::uint32_t fans = 0;
     for (std::uint32_t i = 0; i < star.size(); ++i) {
       const std::uint32_t r = local_find(parent, i);
-      if (fan_of_root[r] == kNoIndex) {
-        fan_of_root[r] = static_cast<std::uint32_t>(fan_vertex.size());
-        fan_vertex.push_back(v);
-        ++fans_here;
-      }
+      if (fan_of_root[r] == kNoIndex) fan_of_root[r] = fans++;
     }
-    if (fans_here > 1) s.non_manifold = true;
+    if (fans > 1) non_manifold = true;
+    if (non_manifold) non_manifold_vertices.push_back(v);
     for (const auto& [local, edge] : pending_ends) {
-      boundary_ends.push_back({edge, fan_of_root[local_find(parent, local)]});
+      boundary_ends.push_back({edge, v, fan_of_root[local_find(parent, local)]});
     }
+    offset[v] = 1 + edges_up;
+    incidences[v] = incidences_up;
   }
-
-  // Boundary cycles: the two ends of each boundary edge join their fans.
-  std::sort(boundary_ends.begin(), boundary_ends.end());
-  UnionFind fan_sets(fan_vertex.size());
-  std::vector<bool> fan_on_boundary(fan_vertex.size(), false);
-  for (std::size_t i = 0; i + 1 < boundary_ends.size(); i += 2) {
-    fan_sets.unite(boundary_ends[i].fan, boundary_ends[i + 1].fan);
-    fan_on_boundary[boundary_ends[i].fan] = true;
-    fan_on_boundary[boundary_ends[i + 1].fan] = true;
-  }
+  offset[n] = 0;  // (the end sentinel of the last vertex: not a vertex)
+  corners = LargeArray<std::uint32_t>();
 
   // Components, numbered in order of their smallest vertex.
-  std::vector<std::uint32_t> component_of(n, kNoIndex);
-  std::vector<ComponentTopology> components;
+  const std::uint32_t component_count =
+      component_sets.label_sets([&](std::size_t v) { return offset[v] != 0; });
+  std::vector<ComponentTopology> components(component_count);
   for (std::size_t vi = 0; vi < n; ++vi) {
-    const auto v = static_cast<VertexId>(vi);
-    const VertexStats& s = stats[v];
-    if (!s.referenced) continue;
-    const std::uint32_t root = component_sets.find(v);
-    if (component_of[root] == kNoIndex) {
-      component_of[root] = static_cast<std::uint32_t>(components.size());
-      components.emplace_back();
-    }
-    const std::uint32_t c = component_of[root];
-    component_of[v] = c;
-    ComponentTopology& comp = components[c];
+    if (offset[vi] == 0) continue;
+    ComponentTopology& comp = components[component_sets.label(static_cast<VertexId>(vi))];
     ++comp.vertices;
-    comp.edges += s.edges;
-    comp.boundary_edges += s.boundary_edges;
-    comp.non_manifold_edges += s.non_manifold_edges;
-    comp.non_manifold_vertices += s.non_manifold ? 1 : 0;
-    if (s.on_boundary && boundary_sets.find(v) == v) ++comp.boundary_loops;
+    comp.edges += offset[vi] - 1;
+    comp.faces += incidences[vi];  // 3F, divided below
   }
-  for (std::size_t fan = 0; fan < fan_vertex.size(); ++fan) {
-    const auto id = static_cast<std::uint32_t>(fan);
-    if (fan_on_boundary[fan] && fan_sets.find(id) == id) {
-      ++components[component_of[fan_vertex[fan]]].boundary_cycles;
+  for (ComponentTopology& comp : components) comp.faces /= 3;
+  auto component_of = [&](VertexId v) -> ComponentTopology& {
+    return components[component_sets.label(v)];
+  };
+  for (const VertexId v : non_manifold_vertices) ++component_of(v).non_manifold_vertices;
+  for (const VertexId v : non_manifold_edge_ends) ++component_of(v).non_manifold_edges;
+  for (const VertexId v : odd_cycle_vertices) component_of(v).orientable = false;
+
+  // Boundary: each boundary edge was seen from both ends; loops join vertices, cycles join
+  // fans (vertex, link component).
+  std::sort(boundary_ends.begin(), boundary_ends.end());
+  std::vector<VertexId> boundary_vertices;
+  std::vector<std::uint64_t> boundary_fans;
+  auto fan_key = [](const BoundaryEnd& e) { return (std::uint64_t{e.vertex} << 32) | e.fan; };
+  for (const BoundaryEnd& e : boundary_ends) {
+    boundary_vertices.push_back(e.vertex);
+    boundary_fans.push_back(fan_key(e));
+  }
+  std::sort(boundary_vertices.begin(), boundary_vertices.end());
+  boundary_vertices.erase(std::unique(boundary_vertices.begin(), boundary_vertices.end()),
+                          boundary_vertices.end());
+  std::sort(boundary_fans.begin(), boundary_fans.end());
+  boundary_fans.erase(std::unique(boundary_fans.begin(), boundary_fans.end()), boundary_fans.end());
+  UnionFind loop_sets(boundary_vertices.size());
+  UnionFind cycle_sets(boundary_fans.size());
+  for (std::size_t i = 0; i + 1 < boundary_ends.size(); i += 2) {
+    const BoundaryEnd& a = boundary_ends[i];
+    const BoundaryEnd& b = boundary_ends[i + 1];
+    ++component_of(std::min(a.vertex, b.vertex)).boundary_edges;
+    loop_sets.unite(index_of(boundary_vertices, a.vertex), index_of(boundary_vertices, b.vertex));
+    cycle_sets.unite(index_of(boundary_fans, fan_key(a)), index_of(boundary_fans, fan_key(b)));
+  }
+  for (std::size_t i = 0; i < boundary_vertices.size(); ++i) {
+    if (loop_sets.find(static_cast<std::uint32_t>(i)) == i) {
+      ++component_of(boundary_vertices[i]).boundary_loops;
     }
   }
-  std::vector<std::uint32_t> seed(components.size(), kNoIndex);
-  for (std::size_t fi = 0; fi < face_count; ++fi) {
-    if (status[fi] != FaceStatus::Kept) continue;
-    const auto f = static_cast<std::uint32_t>(fi);
-    const std::uint32_t c = component_of[tris[f][0]];
-    ComponentTopology& comp = components[c];
-    ++comp.faces;
-    if (seed[c] == kNoIndex) seed[c] = f;
-    if (comp.orientable && cover.find(2 * f) == cover.find(2 * f + 1)) comp.orientable = false;
+  for (std::size_t i = 0; i < boundary_fans.size(); ++i) {
+    if (cycle_sets.find(static_cast<std::uint32_t>(i)) == i) {
+      ++component_of(static_cast<VertexId>(boundary_fans[i] >> 32)).boundary_cycles;
+    }
   }
   for (ComponentTopology& comp : components) classify(comp);
 
@@ -362,14 +391,17 @@ ComplexAnalysis analyse(const TriangleComplex& complex, bool with_face_data) {
   if (with_face_data) {
     out.face_component.assign(face_count, kNoIndex);
     out.opposite_to_seed.assign(face_count, false);
+    std::vector<std::uint32_t> seed_parity(components.size(), kNoIndex);
     for (std::size_t fi = 0; fi < face_count; ++fi) {
       if (status[fi] == FaceStatus::Degenerate) continue;
       const auto f = static_cast<std::uint32_t>(fi);
-      const std::uint32_t c = component_of[tris[f][0]];
+      const std::uint32_t c = component_sets.label(tris[f][0]);
       out.face_component[f] = rank[c];
-      if (status[f] == FaceStatus::Kept) {
-        out.opposite_to_seed[f] = cover.find(2 * f) != cover.find(2 * seed[c]);
-      }
+      if (status[f] != FaceStatus::Kept) continue;
+      // In an orientable manifold component all kept faces share one set (edge-connected).
+      const std::uint32_t parity = cover.find(f).parity;
+      if (seed_parity[c] == kNoIndex) seed_parity[c] = parity;
+      out.opposite_to_seed[f] = parity != seed_parity[c];
     }
     out.face_status = std::move(status);
   }
