@@ -8,6 +8,7 @@ isopeel_library(verify SOURCES
   src/orientation.cpp
   src/expectation.cpp
   src/homology.cpp
+  src/openmesh_interop.cpp
   src/coincident_vertices.cpp
   src/polygon_mesh.cpp
   src/mesh_reader.cpp
@@ -32,6 +33,7 @@ if(ISOPEEL_BUILD_TESTS)
     tests/orientation_test.cpp
     tests/expectation_test.cpp
     tests/homology_test.cpp
+    tests/openmesh_interop_test.cpp
     LIBS isopeel::verify)
 endif()
 

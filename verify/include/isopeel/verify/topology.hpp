@@ -70,9 +70,11 @@ struct TopologyReport : ComponentTopology {
 /// Works on raw indices: non-orientable, inconsistently oriented and non-manifold input are
 /// all handled (a component is classified only when it is a manifold).
 /// \throws InputError if a face references a vertex ≥ vertex_count or there are ≥ 2³⁰ faces.
-/// Complexity: O(V + F·d log d) time with d the largest vertex degree (a counting sort of the
-/// 3F corners by vertex, a sort of each vertex's link, union-find with path halving over
-/// vertices, fans and the 2F double-cover nodes); O(V + F) memory, no per-face allocation.
+/// Complexity: O(V + F·d) time with d the largest vertex degree (a counting sort of the 3F
+/// corners by vertex, an insertion sort of each vertex's link, union-find with path halving
+/// over the vertices and over the faces — the orientation double cover stored as one set per
+/// cover component pair, each face with a sheet bit); about 30 bytes per face of scratch
+/// memory, no per-face allocation. Measured: bench/topology_bench.cpp.
 [[nodiscard]] TopologyReport topology(const TriangleComplex& complex);
 
 /// The report as JSON with the keys "vertices", "edges", "faces", "euler_characteristic",
