@@ -1,7 +1,7 @@
 # Whole-program tests: the CLI as a user runs it, and an installed-package consumer.
 
 # The subcommands `isopeel --help` must list (grows as subcommands land).
-set(ISOPEEL_SUBCOMMANDS demo)
+set(ISOPEEL_SUBCOMMANDS demo verify sample peel sequence conditions audit)
 list(TRANSFORM ISOPEEL_SUBCOMMANDS PREPEND "\"" OUTPUT_VARIABLE _quoted)
 list(TRANSFORM _quoted APPEND "\"")
 list(JOIN _quoted ", " ISOPEEL_SUBCOMMAND_LIST)
@@ -15,3 +15,49 @@ isopeel_gtest(cli_tests LABELS cli SOURCES
   LIBS isopeel::verify)
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(cli_tests isopeel)
+
+# isopeel audit: the executable with fake external reconstructors (tests/audit/*.sh), and the
+# audit's parsing pieces compiled in directly (they live in cli/src/audit/, not in a library).
+isopeel_gtest(audit_tests LABELS cli SOURCES
+  cli_runner.cpp
+  audit_test.cpp
+  ../cli/src/audit/audit_case.cpp
+  ../cli/src/audit/command_template.cpp
+  ../cli/src/audit/point_counts.cpp
+  ../cli/src/audit/process.cpp
+  LIBS isopeel::verify)
+target_include_directories(audit_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_compile_definitions(audit_tests PRIVATE ISOPEEL_AUDIT_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/audit")
+add_dependencies(audit_tests isopeel)
+
+# The installed package works for a consumer (find_package(isopeel), three targets).
+# A sanitized build installs sanitized static libraries, so the consumer links the runtimes.
+set(_consumer_link_flags "")
+if(ISOPEEL_SANITIZE)
+  set(_consumer_link_flags "-fsanitize=address,undefined")
+endif()
+add_test(NAME InstallConsumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-consumer
+                 -DCONSUMER_LINKER_FLAGS=${_consumer_link_flags}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
+set_tests_properties(InstallConsumer PROPERTIES LABELS install TIMEOUT 600 RUN_SERIAL TRUE)
+
+# Robustness (issue 8): every file-reading subcommand on the corpus of tests/robustness/
+# (cases.tsv), audit with malformed reconstructor output, SIGKILL during an atomic write.
+isopeel_gtest(robustness_tests LABELS robustness SOURCES
+  cli_runner.cpp
+  robustness_test.cpp
+  LIBS isopeel::verify nlohmann_json::nlohmann_json)
+target_include_directories(robustness_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_compile_definitions(robustness_tests PRIVATE
+  ISOPEEL_ROBUSTNESS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/robustness")
+add_dependencies(robustness_tests isopeel)
+
+# The fuzzers' seed corpora (tests/fuzz/corpus/, crash reproducers included) replayed through
+# the readers, so CI checks them without clang/libFuzzer.
+isopeel_gtest(fuzz_replay_tests LABELS robustness SOURCES
+  fuzz/replay_test.cpp
+  LIBS isopeel::verify isopeel::reference)
+target_compile_definitions(fuzz_replay_tests PRIVATE
+  ISOPEEL_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")

@@ -1,28 +1,116 @@
 /// \file demo_command.cpp
-/// `isopeel demo`: sample known surfaces, reconstruct them with PEEL, verify the outputs.
+/// `isopeel demo`: the whole suite on two surfaces with boundary. Each is sampled
+/// (generators), reconstructed with PEEL (reference) and the output verified (verify) against
+/// the surface's topology, which is known by construction; the sample's measured ε, ρ and
+/// α say whether Theorem 3's hypothesis holds.
 
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
+#include <memory>
+#include <sstream>
 #include <string>
+#include <vector>
+
+#include <isopeel/generators/catalog.hpp>
+#include <isopeel/generators/sample_quality.hpp>
+#include <isopeel/generators/sampler.hpp>
+#include <isopeel/reference/alpha_complex.hpp>
+#include <isopeel/reference/peel.hpp>
+#include <isopeel/verify/expectation.hpp>
+#include <isopeel/verify/mesh_writer.hpp>
+#include <isopeel/verify/orientation.hpp>
+#include <isopeel/verify/point_io.hpp>
+#include <isopeel/verify/topology.hpp>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
 
 namespace isopeel::cli {
 
+namespace {
+
+struct DemoCase {
+  std::string label;  ///< file stem
+  std::string spec;   ///< generators catalogue spec
+  std::size_t points;
+};
+
+/// The keys of a surface's truth that PEEL's output must match (Theorem 3: isotopic to Σ).
+nlohmann::json expected_topology(const generators::SurfaceTruth& truth) {
+  const nlohmann::json all = generators::to_json(truth);
+  nlohmann::json keys;
+  for (const char* key : {"components", "euler_characteristic", "boundary_loops", "orientable",
+                          "manifold", "genus", "crosscaps"}) {
+    if (all.contains(key)) keys[key] = all[key];
+  }
+  return keys;
+}
+
+std::string format_double(double x) {
+  std::ostringstream out;
+  out << std::setprecision(4) << x;
+  return out.str();
+}
+
+}  // namespace
+
 void add_demo_command(CLI::App& app, CommandContext& context) {
   auto* cmd = app.add_subcommand(
       "demo",
-      "Sample a Möbius band and a sphere with three holes, reconstruct each with PEEL, "
+      "Sample a Möbius band and a sphere with three holes, reconstruct each with PEEL and "
       "verify each output against the surface's known topology");
   auto output_dir = std::make_shared<std::string>("isopeel-demo");
-  cmd->add_option("--output-dir", *output_dir, "folder for the output meshes")
+  auto seed = std::make_shared<std::uint64_t>(1);
+  cmd->add_option("--output-dir", *output_dir, "folder for the samples and output meshes")
       ->capture_default_str();
-  cmd->callback([output_dir, &context] {
+  cmd->add_option("--seed", *seed, "sampler seed")->capture_default_str();
+  cmd->callback([output_dir, seed, &context] {
+    const std::vector<DemoCase> cases = {{"moebius", "moebius", 20000},
+                                         {"sphere-3-holes", "sphere-holes:holes=3", 20000}};
     std::filesystem::create_directories(*output_dir);
-    std::cout << "isopeel demo: the samplers (generators/), PEEL (reference/) and the verifier "
-                 "(verify/) are not there yet; nothing to run.\n";
-    context.exit_status = kExitOk;
+    std::cout << std::left << std::setw(22) << "surface" << std::setw(8) << "points"
+              << std::setw(10) << "alpha" << std::setw(11) << "in window" << std::setw(7) << "peels"
+              << std::setw(7) << "stuck" << std::setw(5) << "chi" << std::setw(10) << "boundary"
+              << std::setw(11) << "orientable"
+              << "verdict\n";
+    bool all_match = true;
+    for (const auto& c : cases) {
+      const auto surface = generators::make_surface(c.spec);
+      generators::SamplerOptions sampler;
+      sampler.n = c.points;
+      sampler.seed = *seed;
+      const auto sample = generators::sample(*surface, sampler);
+      const auto quality = generators::measure_sample(*surface, sample.points);
+
+      const auto k = reference::alpha_complex(sample.points);  // α = 6 × max NN (§5)
+      const auto result = reference::peel(k.complex, {}, sample.points);
+      const auto report = verify::topology(result.surface);
+      const auto mismatches = verify::compare_to_expectation(verify::to_json(report),
+                                                             expected_topology(surface->truth()));
+      const bool match = mismatches.empty() && result.stuck.empty();
+      all_match = all_match && match;
+
+      const auto dir = std::filesystem::path(*output_dir);
+      verify::write_points(dir / (c.label + ".xyz"), sample.points);
+      const auto oriented = verify::orient_consistently(result.surface);
+      verify::write_mesh(dir / (c.label + ".off"), sample.points, oriented.complex);
+
+      std::cout << std::left << std::setw(22) << surface->truth().classification << std::setw(8)
+                << sample.points.size() << std::setw(10) << format_double(k.alpha) << std::setw(11)
+                << (quality.in_window ? "yes" : "no") << std::setw(7)
+                << result.top_down_peels + result.other_peels << std::setw(7) << result.stuck.size()
+                << std::setw(5) << report.euler_characteristic << std::setw(10)
+                << report.boundary_loops << std::setw(11) << (report.orientable ? "yes" : "no")
+                << (match ? "match" : "MISMATCH") << '\n';
+      for (const auto& m : mismatches) {
+        std::cout << "    " << m.key << ": expected " << m.expected.dump() << ", found "
+                  << m.found.dump() << '\n';
+      }
+    }
+    std::cout << "\nOutputs (points .xyz, PEEL's surfaces .off) written to " << *output_dir
+              << "/\nCheck one yourself: isopeel verify " << *output_dir << "/moebius.off\n";
+    context.exit_status = all_match ? kExitOk : kExitCheckFailed;
   });
 }
 

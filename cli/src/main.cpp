@@ -24,8 +24,12 @@ int main(int argc, char** argv) {
 
   CommandContext context;
   add_demo_command(app, context);
+  add_peel_command(app, context);
+  add_audit_command(app, context);
   add_verify_command(app, context);
   add_sample_command(app, context);
+  add_sequence_command(app, context);
+  add_conditions_command(app, context);
 
   try {
     app.parse(argc, argv);
