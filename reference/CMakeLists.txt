@@ -6,6 +6,7 @@ isopeel_library(reference SOURCES
   src/dihedral_angle.cpp
   src/peel.cpp
   src/alpha_complex.cpp
+  src/surface_mesh.cpp
   src/advancing_front.cpp
   src/scale_space.cpp
   src/sequence_io.cpp
