@@ -116,7 +116,7 @@ Point3 ChartSurface::normal(double u, double v) const {
   const double scale = norm(su) * norm(sv);
   if (norm(n) <= 1e-9 * std::max(scale, 1e-300)) {
     // A pole: the normal is the limit from inside; the area element vanishes there.
-    const double step = 1e-4 * (d.v1 - d.v0);
+    const double step = 1e-7 * (d.v1 - d.v0);
     const double vin = v - d.v0 < d.v1 - v ? v + step : v - step;
     derivatives(u, vin, su, sv);
     n = cross(su, sv);

@@ -60,8 +60,11 @@ DenseSample dense_sample(const Surface& surface, std::size_t resolution) {
   for (std::size_t i = 0; i < n; ++i) {
     if (boundary_neighbours[i].size() != 2) continue;
     s.on_boundary[i] = true;
-    const Point3 t =
-        normalized(s.points[boundary_neighbours[i][1]] - s.points[boundary_neighbours[i][0]]);
+    // Tangent of the circle through the two boundary neighbours (second-order accurate on
+    // unevenly spaced vertices, unlike the chord between the neighbours).
+    const Point3 u = s.points[boundary_neighbours[i][0]] - s.points[i];
+    const Point3 w = s.points[boundary_neighbours[i][1]] - s.points[i];
+    const Point3 t = normalized(dot(u, u) * w - dot(w, w) * u);
     Point3 c = normalized(cross(s.normals[i], t));
     if (dot(c, s.points[inner_vertex[i]] - s.points[i]) > 0.0) c = -1.0 * c;
     s.tangents[i] = t;
