@@ -34,6 +34,7 @@ if(ISOPEEL_BUILD_TESTS)
     tests/expectation_test.cpp
     tests/homology_test.cpp
     tests/openmesh_interop_test.cpp
+    tests/invariance_test.cpp
     LIBS isopeel::verify)
 endif()
 
