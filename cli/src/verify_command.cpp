@@ -64,6 +64,10 @@ nlohmann::json report_of(const std::string& file, bool merge_coincident) {
   j["coincident_vertices"] = triangulated.coincident_vertices;
   j["polygons_triangulated"] = triangulated.polygons_triangulated;
   j["collapsed_triangles"] = triangulated.collapsed_triangles;
+  // Faces of the file that repeat an index are left out by to_triangle_complex (counted per
+  // file face, not per fan triangle); topology() adds any degenerate triangle it still sees.
+  j["degenerate_faces"] =
+      j["degenerate_faces"].get<long>() + static_cast<long>(triangulated.degenerate_faces);
   return j;
 }
 

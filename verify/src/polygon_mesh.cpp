@@ -4,6 +4,7 @@
 #include <isopeel/verify/polygon_mesh.hpp>
 
 #include "coincident_vertices.hpp"
+#include "io/mesh_formats.hpp"
 
 namespace isopeel::verify {
 
@@ -37,6 +38,12 @@ TriangulatedMesh to_triangle_complex(const PolygonMesh& mesh, bool merge_coincid
   out.complex.triangles.reserve(triangle_count);
   const auto id = [&](VertexId v) { return merge_coincident ? groups.new_id[v] : v; };
   for (const auto& face : mesh.faces) {
+    // A face listing a vertex twice is left out whole: its fan would not even show the
+    // repeat (the fan of a b c b d is a b c, a c b, a b d — no degenerate triangle).
+    if (detail::repeated_vertex(face) >= 0) {
+      ++out.degenerate_faces;
+      continue;
+    }
     if (face.size() > 3) ++out.polygons_triangulated;
     for (std::size_t i = 1; i + 1 < face.size(); ++i) {
       const Triangle t{id(face[0]), id(face[i]), id(face[i + 1])};

@@ -11,6 +11,9 @@
 
 #include <isopeel/verify/errors.hpp>
 #include <isopeel/verify/mesh_reader.hpp>
+#include <isopeel/verify/topology.hpp>
+
+#include "io_fixtures.hpp"
 
 #ifndef ISOPEEL_IO_TEST_DATA
 #error "ISOPEEL_IO_TEST_DATA must name verify/tests/data"
@@ -37,7 +40,6 @@ const MalformedCase kCases[] = {
     {"off_short_face.off", "line 6: face 0 has 2 vertices (at least 3 needed)"},
     {"off_counts_too_small.off", "line 7: unexpected data after the last of 1 faces"},
     {"off_non_numeric.off", "line 4: vertex 1: 'abc' is not a number"},
-    {"off_repeated_vertex.off", "line 6: face 0 uses vertex 1 twice"},
     {"off_face_lists_fewer.off", "line 7: face 0 declares 4 vertices but lists fewer"},
     {"ply_wrong_magic.ply", "line 1: not a PLY file: the first line must be 'ply'"},
     {"ply_no_end_header.ply",
@@ -100,6 +102,93 @@ TEST(MalformedCorpus, EveryFileIsACase) {
   for (const auto& c : kCases) expected.insert(c.file);
   EXPECT_EQ(files, expected);
   EXPECT_GE(std::size(kCases), 15u);
+}
+
+// Valid but degenerate (issue 3: "degenerate faces (repeated index) and duplicate faces are
+// reported and then left out of the complex"). verify/tests/data/degenerate/off_repeated_vertex.off
+// is a triangle (0 1 1) on 3 vertices: read as is, then counted once and left out, so the
+// complex is empty and every vertex is unreferenced (3, by construction).
+TEST(DegenerateFaces, RepeatedIndexIsReadThenLeftOutAndCounted) {
+  const auto path =
+      std::filesystem::path(ISOPEEL_IO_TEST_DATA) / "degenerate" / "off_repeated_vertex.off";
+  const PolygonMesh mesh = read_polygon_mesh(path);
+  EXPECT_EQ(mesh.faces, (std::vector<std::vector<VertexId>>{{0, 1, 1}}));
+  for (const bool merge : {false, true}) {
+    const auto t = to_triangle_complex(mesh, merge);
+    EXPECT_EQ(t.degenerate_faces, 1u) << merge;
+    EXPECT_EQ(t.collapsed_triangles, 0u) << merge;  // degenerate in the file, not by merging
+    EXPECT_TRUE(t.complex.triangles.empty()) << merge;
+    EXPECT_EQ(topology(t.complex).unreferenced_vertices, 3) << merge;
+  }
+}
+
+// The same degenerate content in every format: a unit square as two triangles (0 1 2),
+// (0 2 3), plus a pentagon listing vertex 1 twice (0 1 2 1 3) and a triangle (2 3 3).
+// Expected by construction: 2 degenerate faces (file faces, not fan triangles — the
+// pentagon's fan (0 1 2), (0 2 1), (0 1 3) would hold no degenerate triangle at all), the
+// complex is the square: V = 4, E = 5, F = 2, χ = 1, one boundary loop.
+TEST(DegenerateFaces, EveryFormatAcceptsAndCountsPerFileFace) {
+  const testing::ScratchFolder folder("degenerate-formats");
+  const std::string off =
+      "OFF\n4 4 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n"
+      "5 0 1 2 1 3\n3 2 3 3\n";
+  const std::string ply_header =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\nproperty double y\n"
+      "property double z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string ply =
+      ply_header + "0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n" + "5 0 1 2 1 3\n3 2 3 3\n";
+  std::string ply_binary =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 4\n"
+      "property list uchar int vertex_indices\nend_header\n";
+  const float corners[4][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  for (const auto& c : corners) {
+    for (const float x : c) testing::append_binary(ply_binary, x, false);
+  }
+  const std::vector<std::vector<std::int32_t>> faces = {
+      {0, 1, 2}, {0, 2, 3}, {0, 1, 2, 1, 3}, {2, 3, 3}};
+  for (const auto& f : faces) {
+    testing::append_binary(ply_binary, static_cast<std::uint8_t>(f.size()), false);
+    for (const auto v : f) testing::append_binary(ply_binary, v, false);
+  }
+  const std::string obj =
+      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n"
+      "f 1 2 3 2 4\nf 3 4 4\n";
+  const std::pair<const char*, std::string> files[] = {
+      {"d.off", off}, {"d.ply", ply}, {"b.ply", ply_binary}, {"d.obj", obj}};
+  for (const auto& [name, bytes] : files) {
+    testing::write_bytes(folder / name, bytes);
+    const auto t = to_triangle_complex(read_polygon_mesh(folder / name), false);
+    EXPECT_EQ(t.degenerate_faces, 2u) << name;
+    EXPECT_EQ(t.polygons_triangulated, 0u) << name;  // the pentagon is left out, not fanned
+    const auto r = topology(t.complex);
+    EXPECT_EQ(r.vertices, 4) << name;
+    EXPECT_EQ(r.edges, 5) << name;
+    EXPECT_EQ(r.faces, 2) << name;
+    EXPECT_EQ(r.euler_characteristic, 1) << name;
+    EXPECT_EQ(r.boundary_loops, 1) << name;
+    EXPECT_EQ(r.degenerate_faces, 0) << name;  // none reaches the complex
+  }
+}
+
+// STL: a triangle with two equal corners (0,0,0), (1,0,0), (1,0,0) next to a good one. STL
+// corners are merged by coordinates while reading, so the bad one is (0 1 1): kept by the
+// reader, then counted as 1 degenerate face and left out (by construction).
+TEST(DegenerateFaces, StlTriangleWithTwoEqualCorners) {
+  const testing::ScratchFolder folder("degenerate-stl");
+  const std::string stl =
+      "solid d\n"
+      "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\n"
+      "endfacet\n"
+      "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 0 0\nendloop\n"
+      "endfacet\n"
+      "endsolid d\n";
+  testing::write_bytes(folder / "d.stl", stl);
+  const auto mesh = read_polygon_mesh(folder / "d.stl");
+  EXPECT_EQ(mesh.faces, (std::vector<std::vector<VertexId>>{{0, 1, 2}, {0, 1, 1}}));
+  const auto t = to_triangle_complex(mesh, true);
+  EXPECT_EQ(t.degenerate_faces, 1u);
+  EXPECT_EQ(t.complex.triangles, (std::vector<Triangle>{{0, 1, 2}}));
 }
 
 }  // namespace

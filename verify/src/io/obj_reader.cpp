@@ -128,11 +128,7 @@ PolygonMesh read_obj(const std::string& source, std::string_view bytes) {
                      "face " + std::to_string(f) + " has " + std::to_string(face.size()) +
                          " vertices (at least 3 needed)");
       }
-      if (const auto repeated = repeated_vertex(face); repeated >= 0) {
-        fail_at_line(source, number,
-                     "face " + std::to_string(f) + " uses vertex " + std::to_string(repeated + 1) +
-                         " twice");
-      }
+      // A repeated index (a degenerate face) is kept: to_triangle_complex reports it.
       mesh.faces.push_back(std::move(face));
       face_lines.push_back(number);
       continue;

@@ -195,11 +195,7 @@ PolygonMesh read_off(const std::string& source, std::string_view bytes) {
       index = static_cast<VertexId>(value);
     }
     expect_numbers_only(tokens, source, line, "face colour");
-    if (const auto repeated = repeated_vertex(face); repeated >= 0) {
-      fail_at_line(
-          source, line,
-          "face " + std::to_string(f) + " uses vertex " + std::to_string(repeated) + " twice");
-    }
+    // A repeated index (a degenerate face) is kept: to_triangle_complex reports it.
   }
   if (next_content(lines, content)) {
     fail_at_line(source, lines.line_number(),

@@ -394,7 +394,7 @@ class AsciiBody {
           fail(element.name + " " + std::to_string(item) +
                ": more values than the header's properties");
         }
-        if (face) check_repeats(*face, item);
+        // A repeated index (a degenerate face) is kept: to_triangle_complex reports it.
       }
     }
     std::string_view line;
@@ -443,12 +443,6 @@ class AsciiBody {
            std::to_string(vertex_count) + " vertices");
     }
     return static_cast<VertexId>(value);
-  }
-
-  void check_repeats(const std::vector<VertexId>& face, std::uint64_t item) {
-    if (const auto repeated = repeated_vertex(face); repeated >= 0) {
-      fail("face " + std::to_string(item) + " uses vertex " + std::to_string(repeated) + " twice");
-    }
   }
 
   const std::string& source_;
@@ -601,11 +595,7 @@ class BinaryBody {
           face[k] = static_cast<VertexId>(value);
           pos_ += item_size;
         }
-        if (const auto repeated = repeated_vertex(face); repeated >= 0) {
-          fail_at_offset(source_, start,
-                         "face " + std::to_string(item) + " uses vertex " +
-                             std::to_string(repeated) + " twice");
-        }
+        // A repeated index (a degenerate face) is kept: to_triangle_complex reports it.
       }
     }
   }

@@ -191,13 +191,9 @@ PolygonMesh read_stl(const std::string& source, std::string_view bytes) {
   mesh.faces.resize(corners.size() / 3);
   for (std::size_t t = 0; t < mesh.faces.size(); ++t) {
     auto& face = mesh.faces[t];
+    // Two equal corners give a repeated index (a degenerate face): kept, and reported by
+    // to_triangle_complex.
     face = {groups.new_id[3 * t], groups.new_id[3 * t + 1], groups.new_id[3 * t + 2]};
-    if (face[0] == face[1] || face[1] == face[2] || face[0] == face[2]) {
-      const std::string what =
-          "triangle " + std::to_string(t) + " has two equal corners (degenerate)";
-      if (binary) fail_at_offset(source, kBinaryHeader + t * kBinaryTriangle, what);
-      fail_at_line(source, facet_lines[t], what);
-    }
   }
   return mesh;
 }

@@ -28,8 +28,8 @@
 ///   by the word "solid"), else ascii (`solid … facet normal … outer loop, 3 × vertex,
 ///   endloop endfacet … endsolid`, several solids allowed). STL is a triangle soup: corners
 ///   with exactly equal coordinates are merged while reading (first-occurrence order) and
-///   counted in PolygonMesh::merged_while_reading; a triangle with two equal corners is an
-///   error.
+///   counted in PolygonMesh::merged_while_reading; a triangle with two equal corners is kept
+///   as a degenerate face (a repeated index), which to_triangle_complex reports.
 /// CRLF line endings and tabs are valid in every text format.
 ///
 /// Strictness: every malformation throws InputError "<file>: line N: <what>" (text) or
@@ -37,8 +37,10 @@
 /// non-numeric tokens, NaN/inf coordinates, negative counts, counts larger than the file can
 /// hold (checked against the file size before allocating), a body shorter (truncated) or
 /// longer (data after the declared elements) than the header says, faces with fewer than 3
-/// vertices or a vertex repeated, indices out of range (and index 0 in OBJ), PLY without
+/// vertex entries, indices out of range (and index 0 in OBJ), PLY without
 /// `end_header`, binary STL whose triangle count does not match the size.
+/// Not an error: a face that lists a vertex twice (a degenerate face, issue 3: "reported and
+/// then left out of the complex"); it is kept in PolygonMesh::faces as in the file.
 
 #include <filesystem>
 

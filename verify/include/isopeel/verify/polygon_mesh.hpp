@@ -15,7 +15,9 @@
 namespace isopeel::verify {
 
 /// Vertex positions and polygonal faces as listed in the file, in file order. Each face has
-/// at least 3 distinct vertex indices, each < positions.size() (the readers guarantee it).
+/// at least 3 vertex indices, each < positions.size() (the readers guarantee it). A face may
+/// list a vertex twice (a degenerate face, e.g. OFF "3 0 1 1" or an STL triangle with two equal
+/// corners): the readers keep it, to_triangle_complex counts it and leaves it out (issue 3).
 struct PolygonMesh {
   std::vector<Point3> positions;             ///< in file order
   std::vector<std::vector<VertexId>> faces;  ///< in file order, each face's order kept
@@ -34,6 +36,11 @@ struct TriangulatedMesh {
   std::size_t coincident_vertices = 0;
   /// Faces with more than 3 vertices, each replaced by its fan of k − 2 triangles.
   std::size_t polygons_triangulated = 0;
+  /// Faces of the file (not triangles) that list a vertex index twice, k ≥ 3: left out whole,
+  /// not triangulated. A k-gon counts once, whatever its fan would have been. Judged on the
+  /// file's indices, before any merging (a face made degenerate only by merging coincident
+  /// vertices counts in collapsed_triangles instead).
+  std::size_t degenerate_faces = 0;
   /// Triangles dropped because merging coincident vertices made two of their corners equal
   /// (always 0 without merging).
   std::size_t collapsed_triangles = 0;
@@ -45,7 +52,8 @@ struct TriangulatedMesh {
 /// triangles, its topology is unchanged). Coincident vertices are always counted; when
 /// `merge_coincident` is true, each group of records with equal coordinates becomes one vertex
 /// (numbered in order of first occurrence), and triangles that collapse are dropped and
-/// counted. Unreferenced vertices are kept.
+/// counted. Faces that list a vertex twice are left out and counted in degenerate_faces.
+/// Unreferenced vertices are kept (a vertex used only by a degenerate face becomes one).
 /// Example: one quad (0 1 2 3) → triangles (0 1 2), (0 2 3); polygons_triangulated = 1.
 /// \throws InputError (source "polygon mesh") when a face has fewer than 3 vertices or an
 ///   index ≥ positions.size() (a PolygonMesh not made by the readers).
