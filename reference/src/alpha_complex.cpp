@@ -5,8 +5,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <iomanip>
 #include <limits>
 #include <numeric>
+#include <sstream>
 #include <string>
 #include <utility>
 
@@ -22,6 +25,20 @@
 
 namespace isopeel::reference {
 namespace {
+
+/// Largest |coordinate| accepted (see prepare()).
+constexpr double kLargestCoordinate = 1e150;
+
+/// A double as the shortest text that reads back to it ("1e-200", "0.5").
+std::string shortest(double x) {
+  std::ostringstream out;
+  out << x;
+  if (std::strtod(out.str().c_str(), nullptr) != x) {
+    out.str("");
+    out << std::setprecision(std::numeric_limits<double>::max_digits10) << x;
+  }
+  return out.str();
+}
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using CgalPoint = Kernel::Point_3;
@@ -67,6 +84,13 @@ Prepared prepare(const std::vector<Point3>& points, const std::string& source) {
       if (!std::isfinite(x)) {
         throw InputError(source + ": point " + std::to_string(i) +
                          " has a NaN or infinite coordinate");
+      }
+      // Squared distances and radii are computed in double (nearest neighbours, α²): with
+      // |x| ≤ 1e150 they stay below 1.2e301, beyond that they overflow to inf.
+      if (std::fabs(x) > kLargestCoordinate) {
+        throw InputError(source + ": point " + std::to_string(i) + " has coordinate " +
+                         shortest(x) + ": coordinates too large (|x| > 1e150, squared " +
+                         "distances would overflow); rescale the points");
       }
     }
   }
@@ -210,9 +234,20 @@ AlphaComplex run(Dt& dt, const Prepared& prepared, const std::vector<Point3>& po
   const auto classify_start = Clock::now();
   out.largest_nearest_neighbour_distance = largest_nearest_neighbour(dt, points.size());
   out.alpha = options.alpha.value_or(options.alpha_factor * out.largest_nearest_neighbour_distance);
+  if (!options.alpha.has_value() && out.largest_nearest_neighbour_distance == 0.0) {
+    throw InputError(options.source +
+                     ": the nearest-neighbour distances underflow to 0 in double precision "
+                     "(coordinates too small, e.g. denormal); rescale the points");
+  }
   if (!std::isfinite(out.alpha) || out.alpha <= 0.0) {
-    throw InputError(options.source + ": α = " + std::to_string(out.alpha) +
+    throw InputError(options.source + ": α = " + shortest(out.alpha) +
                      " is not a finite positive radius");
+  }
+  // Simplices are classified against α² (exact predicates, but α² itself is a double).
+  if (!std::isnormal(out.alpha * out.alpha)) {
+    throw InputError(options.source + ": α = " + shortest(out.alpha) + ": α² " +
+                     (out.alpha < 1.0 ? "underflows" : "overflows") +
+                     " in double precision; rescale the points");
   }
   SimplexLists lists;
   lists.vertex_count = points.size();

@@ -56,7 +56,9 @@ struct AlphaComplex {
 /// α² is computed once as alpha * alpha in double and compared exactly.
 /// \throws InputError (message starting with options.source) when P has fewer than 4
 /// points, a NaN or infinite coordinate, fewer than 4 distinct points, all points coplanar
-/// or collinear; or when α (or alpha_factor) is not finite and > 0.
+/// or collinear; or when α (or alpha_factor) is not finite and > 0; a coordinate with
+/// |x| > 1e150 ("coordinates too large": squared distances would overflow); nearest-neighbour
+/// distances that underflow to 0 (e.g. denormal coordinates), or α² that under/overflows.
 /// Complexity: expected O(n log n) for the Delaunay triangulation of well-spread points,
 /// then O(#cells) for the classification and O(m log m) for the complex (m simplices in it).
 [[nodiscard]] AlphaComplex alpha_complex(const std::vector<Point3>& points,
