@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (preset `fuzz`, clang + libclang-rt-14-dev) and fuzzes each
-# reader for SECONDS seconds (default 60) starting from its seed corpus. New inputs found go to
+# reader for SECONDS_PER_TARGET seconds (default 60) starting from its seed corpus. New inputs found go to
 # build/fuzz/corpus/<target>/ (the committed seeds under tests/fuzz/corpus/ are not modified);
 # crashes are written to build/fuzz/crashes/ and make the script exit non-zero.
-# Longer campaigns: SECONDS=3600 tests/fuzz/run.sh, or run one target with -jobs/-workers.
+# Longer campaigns: SECONDS_PER_TARGET=3600 tests/fuzz/run.sh, or one target with -jobs/-workers
+# (tests/fuzz/README.md). Not part of ./run.sh test; CI replays the seeds (fuzz_replay_tests).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 seconds=${SECONDS_PER_TARGET:-${1:-60}}
