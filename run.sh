@@ -11,7 +11,8 @@ cd "$(dirname "$0")"
 PACKAGES=(cmake g++ make pkg-config git
           libcgal-dev libcgal-demo libgmp-dev libmpfr-dev libtbb-dev libeigen3-dev libboost-graph-dev
           libopenmesh-dev libcli11-dev nlohmann-json3-dev
-          googletest libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev)
+          googletest libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
+          cppcheck clang-tidy)  # .ci/static-analysis.sh (CI=true)
 
 deps() {
   local missing=()
@@ -45,7 +46,8 @@ case "${1:-}" in
   test)
     deps
     build asan
-    ctest --preset asan -j "$(jobs)" ;;
+    ctest --preset asan -j "$(jobs)"
+    if [ "${CI:-}" = "true" ]; then .ci/static-analysis.sh build/asan; fi ;;
   *)
     echo "usage: ./run.sh demo | test | deps" >&2
     exit 2 ;;

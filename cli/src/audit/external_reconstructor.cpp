@@ -22,7 +22,10 @@ std::string last_log_line(const std::filesystem::path& log) {
   while (std::getline(in, line)) {
     if (!line.empty()) last = line;
   }
-  if (last.size() > 200) last = last.substr(0, 200) + "…";
+  if (last.size() > 200) {
+    last.resize(200);  // in place (cppcheck uselessCallsSubstr on the substr copy)
+    last += "…";
+  }
   return last;
 }
 
