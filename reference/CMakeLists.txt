@@ -13,6 +13,7 @@ isopeel_library(reference SOURCES
   src/flatness.cpp
   src/compatibility.cpp
   src/sequence_validation.cpp
+  src/canonical_sequence.cpp
 )
 target_link_libraries(isopeel_reference PUBLIC isopeel::verify PRIVATE CGAL::CGAL CGAL::TBB_support)
 
@@ -26,5 +27,6 @@ if(ISOPEEL_BUILD_TESTS)
     tests/flatness_test.cpp
     tests/compatibility_test.cpp
     tests/sequence_validation_test.cpp
-    LIBS isopeel::reference CGAL::CGAL CGAL::TBB_support)
+    tests/canonical_sequence_test.cpp
+    LIBS isopeel::reference isopeel::generators CGAL::CGAL CGAL::TBB_support)
 endif()
