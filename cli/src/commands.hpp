@@ -14,7 +14,6 @@ struct CommandContext {
 
 void add_demo_command(CLI::App& app, CommandContext& context);
 void add_peel_command(CLI::App& app, CommandContext& context);
-void add_peel_command(CLI::App& app, CommandContext& context);
 void add_audit_command(CLI::App& app, CommandContext& context);
 void add_verify_command(CLI::App& app, CommandContext& context);
 void add_sample_command(CLI::App& app, CommandContext& context);

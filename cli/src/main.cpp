@@ -25,7 +25,6 @@ int main(int argc, char** argv) {
   CommandContext context;
   add_demo_command(app, context);
   add_peel_command(app, context);
-  add_peel_command(app, context);
   add_audit_command(app, context);
   add_verify_command(app, context);
   add_sample_command(app, context);
