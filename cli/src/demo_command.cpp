@@ -96,8 +96,8 @@ void add_demo_command(CLI::App& app, CommandContext& context) {
       const auto oriented = verify::orient_consistently(result.surface);
       verify::write_mesh(dir / (c.label + ".off"), sample.points, oriented.complex);
 
-      std::cout << std::left << std::setw(22) << surface->truth().classification << std::setw(8)
-                << sample.points.size() << std::setw(10) << format_double(k.alpha) << std::setw(11)
+      std::cout << std::left << std::setw(22) << c.spec << std::setw(8) << sample.points.size()
+                << std::setw(10) << format_double(k.alpha) << std::setw(11)
                 << (quality.in_window ? "yes" : "no") << std::setw(7)
                 << result.top_down_peels + result.other_peels << std::setw(7) << result.stuck.size()
                 << std::setw(5) << report.euler_characteristic << std::setw(10)
@@ -108,7 +108,11 @@ void add_demo_command(CLI::App& app, CommandContext& context) {
                   << m.found.dump() << '\n';
       }
     }
-    std::cout << "\nOutputs (points .xyz, PEEL's surfaces .off) written to " << *output_dir
+    std::cout << "\nin window: whether the sample meets Theorem 3's hypothesis as measured "
+                 "(6*eps*rho < alpha <= min(12*eps*rho, rho/2), see isopeel conditions);\n"
+                 "verdict: PEEL's output has the surface's chi, boundary loops, orientability "
+                 "and components, with no stuck tetrahedra.\n"
+              << "\nOutputs (points .xyz, PEEL's surfaces .off) written to " << *output_dir
               << "/\nCheck one yourself: isopeel verify " << *output_dir << "/moebius.off\n";
     context.exit_status = all_match ? kExitOk : kExitCheckFailed;
   });
