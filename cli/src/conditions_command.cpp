@@ -76,28 +76,13 @@ void run(const ConditionsArguments& a, CommandContext& context) {
   const bool window_exists = low < high;
   const auto why = reasons(q);
 
-  nlohmann::json j = {
-      {"points", a.points},
-      {"surface", surface->name()},
-      {"theorem", closed ? 1 : 3},
-      {"point_count", q.points},
-      {"rho", q.rho},
-      {"rho_proven", q.rho_proven},
-      {"coverage_radius", q.coverage_radius},
-      {"epsilon", q.epsilon},
-      {"evaluation_points", q.evaluation_points},
-      {"max_nearest_neighbour", q.max_nearest_neighbour},
-      {"min_nearest_neighbour", q.min_nearest_neighbour},
-      {"nearest_neighbour_ratio", q.nearest_neighbour_ratio},
-      {"alpha", q.alpha},
-      {"six_epsilon_rho", low},
-      {"window_upper", high},
-      {"window_exists", window_exists},
-      {"hypothesis_met", q.in_window},
-      {"reasons", why},
-  };
-  if (q.rho_estimate) j["rho_estimate"] = *q.rho_estimate;
-  if (q.epsilon_estimate) j["epsilon_estimate"] = *q.epsilon_estimate;
+  nlohmann::json j = generators::to_json(q);
+  j["file"] = a.points;
+  j["surface"] = surface->name();
+  j["theorem"] = closed ? 1 : 3;
+  j["window_exists"] = window_exists;
+  j["hypothesis_met"] = q.in_window;
+  j["reasons"] = why;
   if (window_exists && q.max_nearest_neighbour > 0) {
     j["alpha_factor_window"] = {low / q.max_nearest_neighbour, high / q.max_nearest_neighbour};
   }

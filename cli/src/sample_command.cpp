@@ -42,25 +42,15 @@ struct SampleArguments {
 
 nlohmann::json report_json(const generators::Surface& surface, const SampleArguments& a,
                            const generators::Sample& s, const generators::SampleQuality& q) {
-  return {{"surface", surface.name()},
-          {"sampler", a.sampler},
-          {"seed", a.seed},
-          {"requested", s.requested},
-          {"written", s.written},
-          {"spacing", s.spacing},
-          {"area", surface.area()},
-          {"rho", q.rho},
-          {"rho_proven", q.rho_proven},
-          {"coverage_radius", q.coverage_radius},
-          {"epsilon", q.epsilon},
-          {"evaluation_points", q.evaluation_points},
-          {"max_nearest_neighbour", q.max_nearest_neighbour},
-          {"min_nearest_neighbour", q.min_nearest_neighbour},
-          {"nearest_neighbour_ratio", q.nearest_neighbour_ratio},
-          {"alpha", q.alpha},
-          {"six_epsilon_rho", q.six_epsilon_rho},
-          {"window_upper", q.window_upper},
-          {"in_window", q.in_window}};
+  nlohmann::json j = generators::to_json(q);
+  j["surface"] = surface.name();
+  j["sampler"] = a.sampler;
+  j["seed"] = a.seed;
+  j["requested"] = s.requested;
+  j["written"] = s.written;
+  j["spacing"] = s.spacing;
+  j["area"] = surface.area();
+  return j;
 }
 
 void print_table(const nlohmann::json& j) {

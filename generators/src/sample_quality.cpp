@@ -51,4 +51,23 @@ SampleQuality measure_sample(const Surface& surface, const std::vector<Point3>& 
   return q;
 }
 
+nlohmann::json to_json(const SampleQuality& q) {
+  nlohmann::json j = {{"points", q.points},
+                      {"evaluation_points", q.evaluation_points},
+                      {"rho", q.rho},
+                      {"rho_proven", q.rho_proven},
+                      {"coverage_radius", q.coverage_radius},
+                      {"epsilon", q.epsilon},
+                      {"max_nearest_neighbour", q.max_nearest_neighbour},
+                      {"min_nearest_neighbour", q.min_nearest_neighbour},
+                      {"nearest_neighbour_ratio", q.nearest_neighbour_ratio},
+                      {"alpha", q.alpha},
+                      {"six_epsilon_rho", q.six_epsilon_rho},
+                      {"window_upper", q.window_upper},
+                      {"in_window", q.in_window}};
+  if (q.rho_estimate) j["rho_estimate"] = *q.rho_estimate;
+  if (q.epsilon_estimate) j["epsilon_estimate"] = *q.epsilon_estimate;
+  return j;
+}
+
 }  // namespace isopeel::generators

@@ -13,6 +13,8 @@
 #include <optional>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include <isopeel/generators/surface.hpp>
 
 namespace isopeel::generators {
@@ -55,5 +57,9 @@ struct SampleQuality {
 [[nodiscard]] SampleQuality measure_sample(const Surface& surface,
                                            const std::vector<Point3>& points,
                                            const QualityOptions& options = {});
+
+/// The measured quality as JSON, one key per field of SampleQuality (the optional ones only
+/// when set), as `isopeel sample --report --json` and `isopeel conditions --json` print it.
+[[nodiscard]] nlohmann::json to_json(const SampleQuality& quality);
 
 }  // namespace isopeel::generators

@@ -1,0 +1,81 @@
+#pragma once
+/// \file peel_support.hpp
+/// What the PEEL properties share: dense recipes meant to satisfy the theorems' sampling
+/// conditions, the α-complex of a recipe, random peel sequences built from the §2.2 peel step,
+/// and the conversion of a complex's alive simplices for the Z/2 homology.
+
+#include <cstdint>
+#include <ostream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <rapidcheck.h>
+
+#include <isopeel/generators/catalog.hpp>
+#include <isopeel/generators/sample_quality.hpp>
+#include <isopeel/generators/sampler.hpp>
+#include <isopeel/reference/alpha_complex.hpp>
+#include <isopeel/reference/peel.hpp>
+#include <isopeel/reference/peel_sequence.hpp>
+#include <isopeel/verify/complex.hpp>
+
+namespace isopeel::property_tests {
+
+/// A catalogue surface and a Poisson-disk sample of it dense enough that the measured ε and
+/// PEEL's default α (6 × largest nearest-neighbour distance) usually fall in Theorem 3's
+/// window (generators/sample_quality.hpp: 6ερ < α ≤ min(12ερ, ρ/2)). Properties that rely
+/// on the window check it on the measured numbers (RC_PRE), so a recipe outside it is
+/// discarded, never counted as a pass.
+struct DenseRecipe {
+  std::string spec;
+  std::size_t points = 0;
+  std::uint64_t seed = 1;
+  bool closed = false;  ///< Theorem 1 (no boundary) rather than Theorem 3
+};
+
+inline std::ostream& operator<<(std::ostream& out, const DenseRecipe& r) {
+  return out << "DenseRecipe{spec=\"" << r.spec << "\", points=" << r.points
+             << ", seed=" << r.seed << "}  (replay: isopeel sample '" << r.spec << "' -n "
+             << r.points << " --seed " << r.seed << " -o p.xyz && isopeel conditions p.xyz "
+             << "--surface '" << r.spec << "')";
+}
+
+/// Dense recipes: surfaces with boundary (disk, spherical cap, annulus) and closed ones
+/// (sphere, torus), each with a point count from its measured minimum for the window up to
+/// 1.5 × that; shrinking goes to the first kind and fewer points.
+rc::Gen<DenseRecipe> dense_recipe(bool with_boundary, bool closed);
+
+/// A sample and its measured quality at PEEL's default α.
+struct MeasuredSample {
+  std::vector<Point3> points;
+  generators::SampleQuality quality;
+  generators::SurfaceTruth truth;
+};
+MeasuredSample measure(const DenseRecipe& recipe);
+
+/// How a random peel sequence chooses among the peelable (tetrahedron, edge) pairs.
+enum class RandomOrder {
+  Anything,          ///< uniformly among all peelable pairs
+  TopDownPreferred,  ///< uniformly among the top-down pairs (dihedral > π/2) if any, else all
+};
+
+/// Peels `k` (in place) until no tetrahedron is peelable, choosing each step at random as
+/// `order` says (the peel step itself is reference::peel_step, §2.2). `after_each` is called
+/// after every peel. Returns the steps. Complexity: O(T²) (a rescan per step — a test aid).
+template <class AfterEach>
+std::vector<reference::PeelStep> random_peel(reference::SimplicialComplex3& k,
+                                             const std::vector<Point3>& positions,
+                                             RandomOrder order, std::uint64_t seed,
+                                             AfterEach&& after_each);
+
+/// A PeelSequence over `points` (same metadata as PEEL's) holding `steps`.
+reference::PeelSequence as_sequence(const reference::AlphaComplex& k,
+                                    std::vector<reference::PeelStep> steps, std::string order);
+
+/// The alive simplices of `k` as lists, for verify::betti_numbers_mod2.
+verify::SimplicialComplex3 alive_simplices(const reference::SimplicialComplex3& k);
+
+}  // namespace isopeel::property_tests
+
+#include "peel_support_impl.hpp"
