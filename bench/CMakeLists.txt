@@ -13,3 +13,9 @@ find_package(benchmark REQUIRED)
 add_executable(topology_bench topology_bench.cpp)
 isopeel_target_defaults(topology_bench)
 target_link_libraries(topology_bench PRIVATE isopeel::verify benchmark::benchmark)
+
+# peel_bench: stage timings of `isopeel peel` vs CGAL's Delaunay and advancing-front
+# reconstruction, peak RSS per forked measurement (docs/performance.md).
+add_executable(peel_bench peel_bench.cpp)
+isopeel_target_defaults(peel_bench)
+target_link_libraries(peel_bench PRIVATE isopeel::reference CGAL::CGAL)

@@ -1,0 +1,183 @@
+/// \file peel_bench.cpp
+/// Timing CLI for PEEL (docs/performance.md): for each point count, times the stages of
+/// `isopeel peel` (read, Delaunay, α-complex classification, complex, peel, write) and, on the
+/// same points, CGAL's Delaunay triangulation alone and CGAL's advancing-front surface
+/// reconstruction; each measured in its own forked process so that its peak RSS
+/// (getrusage ru_maxrss) is its own. Prints a Markdown table.
+///
+/// Usage: peel_bench [N ...]   (default 10000 100000 1000000)
+/// Points: a Möbius band (radius 1, half-width 0.3), i.i.d. by area (rejection sampling) from
+/// a fixed seed: the same points on every run.
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <iterator>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <CGAL/Advancing_front_surface_reconstruction.h>
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <isopeel/reference/alpha_complex.hpp>
+#include <isopeel/reference/peel.hpp>
+#include <isopeel/verify/mesh_writer.hpp>
+#include <isopeel/verify/point_io.hpp>
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using isopeel::Point3;
+
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// Möbius band x(u, v) = ((1 + v cos(u/2)) cos u, (1 + v cos(u/2)) sin u, v sin(u/2)),
+// u ∈ [0, 2π), v ∈ [−0.3, 0.3]; area-uniform by rejection on the area element |x_u × x_v|.
+std::vector<Point3> moebius_points(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> uu(0.0, 2 * std::numbers::pi);
+  std::uniform_real_distribution<double> vv(-0.3, 0.3);
+  std::uniform_real_distribution<double> accept(0.0, 1.0);
+  auto area = [](double u, double v) {
+    const double c = std::cos(u / 2);
+    return std::sqrt(v * v / 4 + (1 + v * c) * (1 + v * c));
+  };
+  const double max_area = 1.31;  // bound of area() on the domain (1 + 0.3 + margin)
+  std::vector<Point3> p;
+  p.reserve(n);
+  while (p.size() < n) {
+    const double u = uu(rng), v = vv(rng);
+    if (accept(rng) * max_area > area(u, v)) continue;
+    const double r = 1 + v * std::cos(u / 2);
+    p.push_back({r * std::cos(u), r * std::sin(u), v * std::sin(u / 2)});
+  }
+  return p;
+}
+
+struct Measure {
+  double values[8] = {};  // stage seconds (meaning per mode)
+  long peak_rss_kb = 0;
+  long counts[4] = {};
+};
+
+template <class Body>
+Measure in_child(Body body) {
+  int fds[2];
+  if (pipe(fds) != 0) std::abort();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fds[0]);
+    Measure m;
+    body(m);
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    m.peak_rss_kb = usage.ru_maxrss;
+    if (write(fds[1], &m, sizeof m) != static_cast<ssize_t>(sizeof m)) _exit(1);
+    _exit(0);
+  }
+  close(fds[1]);
+  Measure m;
+  if (read(fds[0], &m, sizeof m) != static_cast<ssize_t>(sizeof m)) {
+    std::cerr << "peel_bench: a measurement process failed\n";
+    std::exit(1);
+  }
+  close(fds[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return m;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::size_t> sizes;
+  for (int i = 1; i < argc; ++i) sizes.push_back(std::stoul(argv[i]));
+  if (sizes.empty()) sizes = {10000, 100000, 1000000};
+  const auto dir = std::filesystem::temp_directory_path();
+
+  std::printf(
+      "| points | read | Delaunay (in PEEL) | classify | complex | peel | write | **PEEL total** | "
+      "PEEL w/o I/O | Delaunay alone | AFSR | PEEL / Delaunay | AFSR / PEEL | RSS PEEL | RSS "
+      "Delaunay | RSS "
+      "ratio | tets | stuck "
+      "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+      "\n");
+  for (const std::size_t n : sizes) {
+    const auto input = dir / ("isopeel_bench_" + std::to_string(n) + ".xyz");
+    const auto output = dir / ("isopeel_bench_" + std::to_string(n) + ".ply");
+    {
+      const auto points = moebius_points(n, 2009);
+      isopeel::verify::write_points(input, points);
+    }
+    const Measure peel = in_child([&](Measure& m) {
+      const auto t0 = Clock::now();
+      auto t = Clock::now();
+      const auto points = isopeel::verify::read_points(input);
+      m.values[0] = since(t);
+      const auto k = isopeel::reference::alpha_complex(points);
+      m.values[1] = k.delaunay_seconds;
+      m.values[2] = k.classify_seconds;
+      m.values[3] = k.complex_seconds;
+      m.counts[0] = static_cast<long>(k.complex.counts().tetrahedra);
+      t = Clock::now();
+      auto result = isopeel::reference::peel(k.complex, isopeel::reference::PeelOptions{}, points);
+      m.values[4] = since(t);
+      m.counts[1] = static_cast<long>(result.stuck.size());
+      t = Clock::now();
+      isopeel::verify::write_mesh(output, points, result.surface);
+      m.values[5] = since(t);
+      m.values[6] = since(t0);
+    });
+    const Measure delaunay = in_child([&](Measure& m) {
+      const auto points = isopeel::verify::read_points(input);
+      std::vector<Kernel::Point_3> cgal;
+      cgal.reserve(points.size());
+      for (const auto& p : points) cgal.emplace_back(p[0], p[1], p[2]);
+      const auto t = Clock::now();
+      CGAL::Delaunay_triangulation_3<Kernel> dt(cgal.begin(), cgal.end());
+      m.values[0] = since(t);
+      m.counts[0] = static_cast<long>(dt.number_of_finite_cells());
+    });
+    const Measure afsr = in_child([&](Measure& m) {
+      const auto points = isopeel::verify::read_points(input);
+      std::vector<Kernel::Point_3> cgal;
+      cgal.reserve(points.size());
+      for (const auto& p : points) cgal.emplace_back(p[0], p[1], p[2]);
+      std::vector<std::array<std::size_t, 3>> facets;
+      const auto t = Clock::now();
+      CGAL::advancing_front_surface_reconstruction(cgal.begin(), cgal.end(),
+                                                   std::back_inserter(facets));
+      m.values[0] = since(t);
+      m.counts[0] = static_cast<long>(facets.size());
+    });
+    std::filesystem::remove(input);
+    std::filesystem::remove(output);
+    const double total = peel.values[6];
+    std::printf(
+        "| %zu | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | **%.3f** | %.3f | %.3f | %.3f | %.2f× | "
+        "%.2f× "
+        "| %.0f MB | %.0f MB | %.2f× | %ld | %ld |\n",
+        n, peel.values[0], peel.values[1], peel.values[2], peel.values[3], peel.values[4],
+        peel.values[5], total, total - peel.values[0] - peel.values[5], delaunay.values[0],
+        afsr.values[0], total / delaunay.values[0], afsr.values[0] / total,
+        static_cast<double>(peel.peak_rss_kb) / 1024.0,
+        static_cast<double>(delaunay.peak_rss_kb) / 1024.0,
+        static_cast<double>(peel.peak_rss_kb) / static_cast<double>(delaunay.peak_rss_kb),
+        peel.counts[0], peel.counts[1]);
+    std::fflush(stdout);
+  }
+  return 0;
+}
