@@ -15,6 +15,9 @@ isopeel_library(reference SOURCES
   src/sequence_validation.cpp
   src/canonical_sequence.cpp
 )
+# OpenMesh 9's PropertyT<Vec3d>::push_back default-constructs an uninitialised VectorT, which
+# GCC 12 at -O1 (the asan preset) reports as maybe-uninitialized inside OpenMesh's headers.
+set_source_files_properties(src/surface_mesh.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 target_link_libraries(isopeel_reference PUBLIC isopeel::verify PRIVATE CGAL::CGAL CGAL::TBB_support)
 # GCC 12 at -O1 (asan preset, -Werror) warns falsely inside OpenMesh's PropertyT::push_back
 # (-Wmaybe-uninitialized on the value-initialised T() of a VectorT): not our code.
