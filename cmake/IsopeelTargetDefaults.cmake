@@ -37,13 +37,14 @@ function(isopeel_library name)
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()
 
-# isopeel_gtest(<name> SOURCES ... LIBS ...): a GoogleTest executable registered with CTest.
+# isopeel_gtest(<name> SOURCES ... LIBS ... [LABELS ...] [ENVIRONMENT VAR=value ...]): a
+# GoogleTest executable registered with CTest (ENVIRONMENT applies when ctest runs it).
 # Tests are discovered when ctest runs (PRE_TEST), so building never runs test binaries.
 function(isopeel_gtest name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   isopeel_target_defaults(${name})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS "${ARG_LABELS}")
+                       PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT "${ARG_ENVIRONMENT}")
 endfunction()

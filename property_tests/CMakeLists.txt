@@ -1,11 +1,27 @@
 # Properties of the paper's propositions and theorems (RapidCheck + GoogleTest).
 # One executable per property file, each labelled "property" so campaigns can select them
 # (ctest -L property); add a new file with isopeel_property_test(<name> <file> LIBS ...).
+# CASES sets RapidCheck's max_success for the ctest run only (properties that triangulate
+# tens of thousands of points per case); campaigns run the binaries directly with their own
+# RC_PARAMS (docs/property_campaigns.md).
 function(isopeel_property_test name source)
-  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "CASES" "LIBS" ${ARGN})
+  set(env "")
+  if(ARG_CASES)
+    set(env "RC_PARAMS=max_success=${ARG_CASES}")
+  endif()
   isopeel_gtest(${name} LABELS property SOURCES ${source}
-    LIBS ${ARG_LIBS} rapidcheck rapidcheck_gtest)
+    LIBS ${ARG_LIBS} rapidcheck rapidcheck_gtest ENVIRONMENT ${env})
 endfunction()
 
 isopeel_property_test(generators_properties generators_properties.cpp
   LIBS isopeel::generators)
+isopeel_property_test(verify_properties verify_properties.cpp
+  LIBS isopeel::generators isopeel::verify)
+
+# PEEL's propositions and theorems. peel_support: shared recipes and random peel sequences.
+add_library(isopeel_peel_support STATIC peel_support.cpp)
+isopeel_target_defaults(isopeel_peel_support)
+target_link_libraries(isopeel_peel_support PUBLIC isopeel::reference isopeel::generators rapidcheck)
+isopeel_property_test(peel_properties peel_properties.cpp CASES 25 LIBS isopeel_peel_support)
+isopeel_property_test(theorem_properties theorem_properties.cpp CASES 8 LIBS isopeel_peel_support)
