@@ -19,9 +19,6 @@ isopeel_library(reference SOURCES
 # GCC 12 at -O1 (the asan preset) reports as maybe-uninitialized inside OpenMesh's headers.
 set_source_files_properties(src/surface_mesh.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 target_link_libraries(isopeel_reference PUBLIC isopeel::verify PRIVATE CGAL::CGAL CGAL::TBB_support)
-# GCC 12 at -O1 (asan preset, -Werror) warns falsely inside OpenMesh's PropertyT::push_back
-# (-Wmaybe-uninitialized on the value-initialised T() of a VectorT): not our code.
-set_source_files_properties(src/surface_mesh.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 
 if(ISOPEEL_BUILD_TESTS)
   isopeel_gtest(reference_tests LABELS reference SOURCES
