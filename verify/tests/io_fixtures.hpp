@@ -80,6 +80,7 @@ inline ConstructedMesh annulus(int segments) {
 /// The triangles as the faces a reader returns (vectors).
 inline std::vector<std::vector<VertexId>> as_faces(const std::vector<Triangle>& triangles) {
   std::vector<std::vector<VertexId>> faces;
+  faces.reserve(triangles.size());
   for (const auto& t : triangles) faces.emplace_back(t.begin(), t.end());
   return faces;
 }
