@@ -42,8 +42,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path robustness_dir = ISOPEEL_ROBUSTNESS_DIR;
-const fs::path inputs_dir = robustness_dir / "inputs";
+const fs::path kRobustness = ISOPEEL_ROBUSTNESS_DIR;
+const fs::path kInputs = kRobustness / "inputs";
 
 /// One row of cases.tsv.
 struct Case {
@@ -68,7 +68,7 @@ std::vector<std::string> split(const std::string& text, const std::string& separ
 }
 
 std::vector<Case> load_cases() {
-  std::ifstream in(robustness_dir / "cases.tsv");
+  std::ifstream in(kRobustness / "cases.tsv");
   std::vector<Case> cases;
   std::string line;
   while (std::getline(in, line)) {
@@ -136,12 +136,12 @@ TEST_P(Corpus, ExitMessageAndOutputAsStated) {
   std::string safe = c.name;
   std::replace(safe.begin(), safe.end(), '.', '_');
   const TempFolder dir(safe);
-  const std::string in = c.input == "-" ? "" : (inputs_dir / c.input).string();
+  const std::string in = c.input == "-" ? "" : (kInputs / c.input).string();
   const auto expand = [&](std::string text) {
     text = replace_all(std::move(text), "{in}", in);
     text = replace_all(std::move(text), "{out}", (dir.path() / "out").string());
     text = replace_all(std::move(text), "{dir}", dir.path().string());
-    return replace_all(std::move(text), "{inputs}", inputs_dir.string());
+    return replace_all(std::move(text), "{inputs}", kInputs.string());
   };
   if (!in.empty()) ASSERT_TRUE(fs::exists(in)) << in;
   const auto r = run_command(isopeel_executable() + " " + expand(c.command));
@@ -198,8 +198,7 @@ TEST(CorpusManifest, CoversEveryInputAndSubcommand) {
     subcommands.insert(words[0] == "sequence" ? words[0] + " " + words[1] : words[0]);
   }
   std::set<std::string> files;
-  for (const auto& e : fs::directory_iterator(inputs_dir))
-    files.insert(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(kInputs)) files.insert(e.path().filename().string());
   EXPECT_EQ(used, files);
   EXPECT_GE(files.size(), 40u);
   for (const char* sub :
@@ -227,8 +226,8 @@ TEST(AuditWithGarbage, ReconstructorOutputIsRejectedWithTheReaderMessage) {
   std::map<std::string, std::string> templates;  // corpus file → reconstructor template
   for (const auto& [file, message] : expected) {
     const std::string ext = fs::path(file).extension().string();
-    const std::string templ = "sh " + (robustness_dir / "copy_reconstructor.sh").string() + " " +
-                              (inputs_dir / file).string() + " {in} {out}" + ext;
+    const std::string templ = "sh " + (kRobustness / "copy_reconstructor.sh").string() + " " +
+                              (kInputs / file).string() + " {in} {out}" + ext;
     templates[file] = templ;
     command += " --reconstructor \"" + templ + "\"";
   }
