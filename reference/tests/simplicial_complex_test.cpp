@@ -58,8 +58,8 @@ TEST(SimplicialComplex3, KeepsIsolatedVerticesAndEdges) {
 }
 
 TEST(SimplicialComplex3, RejectsBadSimplices) {
-  EXPECT_THROW(SimplicialComplex3::of_tetrahedra(4, {{0, 1, 1, 2}}), InputError);
-  EXPECT_THROW(SimplicialComplex3::of_tetrahedra(3, {{0, 1, 2, 3}}), InputError);
+  EXPECT_THROW((void)SimplicialComplex3::of_tetrahedra(4, {{0, 1, 1, 2}}), InputError);
+  EXPECT_THROW((void)SimplicialComplex3::of_tetrahedra(3, {{0, 1, 2, 3}}), InputError);
 }
 
 // Removal keeps a complex: a triangle of an alive tet and an edge of an alive triangle
