@@ -280,7 +280,9 @@ bool wait_ok(pid_t pid) {
 TEST(AtomicOutput, SigkillLeavesTheOldFileOrTheCompleteNewOne) {
   const TempFolder dir("kill");
   const char* env = std::getenv("ISOPEEL_KILL_TEST_POINTS");
-  const std::string n = env != nullptr ? env : "200000";
+  // 50k points keep the test near a minute under ASan on 2 cores (5 kills + 1 full run);
+  // ISOPEEL_KILL_TEST_POINTS=200000 for the size.
+  const std::string n = env != nullptr ? env : "50000";
   const fs::path points = dir.path() / "points.xyz";
   const auto sampled = run_command(isopeel_executable() + " sample sphere -n " + n + " -o '" +
                                    points.string() + "'");
@@ -304,7 +306,7 @@ TEST(AtomicOutput, SigkillLeavesTheOldFileOrTheCompleteNewOne) {
   int old_seen = 0;
   int new_seen = 0;
   // Fractions of the full run time; the last ones aim at the final writing phase.
-  for (const double fraction : {0.05, 0.5, 0.9, 0.97, 0.99, 1.01}) {
+  for (const double fraction : {0.05, 0.5, 0.9, 0.98, 1.02}) {
     {
       std::ofstream o(out, std::ios::binary | std::ios::trunc);
       o << old_content;
