@@ -1,5 +1,4 @@
 #include "peel_support.hpp"
-
 #include <algorithm>
 #include <array>
 
@@ -21,10 +20,12 @@ struct DenseKind {
 // the Möbius band (width 0.3, ρ bound 0.075) only enters it above ~200k points, too many for
 // CI under sanitizers, so the bands are not drawn here (docs/theorem_conditions.md); their
 // fixed-seed reconstruction tests run at practical densities outside the strict window.
-constexpr std::array<DenseKind, 5> kDenseKinds = {{
-    {"disk", 3000, false},
+// The flat disk and annulus are not drawn either: their samples are exactly coplanar, which
+// alpha_complex() rejects (Del P is 2-dimensional); the cap and the open cylinder are their
+// curved counterparts (same topology).
+constexpr std::array<DenseKind, 4> kDenseKinds = {{
     {"cap", 10000, false},
-    {"annulus", 40000, false},
+    {"cylinder", 40000, false},
     {"sphere", 3000, true},
     {"torus", 40000, true},
 }};
@@ -36,19 +37,19 @@ rc::Gen<DenseRecipe> dense_recipe(bool with_boundary, bool closed) {
   for (const auto& k : kDenseKinds) {
     if ((k.closed && closed) || (!k.closed && with_boundary)) kinds.push_back(k);
   }
-  return rc::gen::map(rc::gen::tuple(rc::gen::inRange<std::size_t>(0, kinds.size()),
-                                     rc::gen::inRange<int>(0, 50),
-                                     rc::gen::inRange<std::uint64_t>(1, 1u << 20)),
-                      [kinds](const auto& t) {
-                        const auto& kind = kinds[std::get<0>(t)];
-                        DenseRecipe r;
-                        r.spec = kind.spec;
-                        r.points = kind.min_points +
-                                   kind.min_points * static_cast<std::size_t>(std::get<1>(t)) / 100;
-                        r.seed = std::get<2>(t);
-                        r.closed = kind.closed;
-                        return r;
-                      });
+  return rc::gen::map(
+      rc::gen::tuple(rc::gen::inRange<std::size_t>(0, kinds.size()), rc::gen::inRange<int>(0, 50),
+                     rc::gen::inRange<std::uint64_t>(1, 1u << 20)),
+      [kinds](const auto& t) {
+        const auto& kind = kinds[std::get<0>(t)];
+        DenseRecipe r;
+        r.spec = kind.spec;
+        r.points =
+            kind.min_points + kind.min_points * static_cast<std::size_t>(std::get<1>(t)) / 100;
+        r.seed = std::get<2>(t);
+        r.closed = kind.closed;
+        return r;
+      });
 }
 
 MeasuredSample measure(const DenseRecipe& recipe) {

@@ -12,6 +12,7 @@
 
 #include <rapidcheck.h>
 
+#include <isopeel/generators/arbitrary.hpp>
 #include <isopeel/generators/catalog.hpp>
 #include <isopeel/generators/sample_quality.hpp>
 #include <isopeel/generators/sampler.hpp>
@@ -35,16 +36,25 @@ struct DenseRecipe {
 };
 
 inline std::ostream& operator<<(std::ostream& out, const DenseRecipe& r) {
-  return out << "DenseRecipe{spec=\"" << r.spec << "\", points=" << r.points
-             << ", seed=" << r.seed << "}  (replay: isopeel sample '" << r.spec << "' -n "
-             << r.points << " --seed " << r.seed << " -o p.xyz && isopeel conditions p.xyz "
+  return out << "DenseRecipe{spec=\"" << r.spec << "\", points=" << r.points << ", seed=" << r.seed
+             << "}  (replay: isopeel sample '" << r.spec << "' -n " << r.points << " --seed "
+             << r.seed << " -o p.xyz && isopeel conditions p.xyz "
              << "--surface '" << r.spec << "')";
 }
 
-/// Dense recipes: surfaces with boundary (disk, spherical cap, annulus) and closed ones
+/// Dense recipes: surfaces with boundary (spherical cap, open cylinder) and closed ones
 /// (sphere, torus), each with a point count from its measured minimum for the window up to
 /// 1.5 × that; shrinking goes to the first kind and fewer points.
 rc::Gen<DenseRecipe> dense_recipe(bool with_boundary, bool closed);
+
+/// `recipe` with the flat kinds replaced by their curved counterparts of the same topology
+/// (disk → spherical cap, annulus → open cylinder): samples of the flat ones are exactly
+/// coplanar, which alpha_complex() rejects as input (Del P is 2-dimensional).
+[[nodiscard]] inline generators::SurfaceRecipe curved(generators::SurfaceRecipe recipe) {
+  if (recipe.kind == "disk") recipe.kind = "cap";
+  if (recipe.kind == "annulus") recipe.kind = "cylinder";
+  return recipe;
+}
 
 /// A sample and its measured quality at PEEL's default α.
 struct MeasuredSample {

@@ -31,5 +31,6 @@ if(ISOPEEL_BUILD_TESTS)
     tests/compatibility_test.cpp
     tests/sequence_validation_test.cpp
     tests/canonical_sequence_test.cpp
+    tests/peel_reconstruction_test.cpp
     LIBS isopeel::reference isopeel::generators CGAL::CGAL CGAL::TBB_support)
 endif()

@@ -1,0 +1,93 @@
+/// \file peel_reconstruction_test.cpp
+/// PEEL end to end on sampled known surfaces (Theorem 3): the α-complex at the default α of
+/// §5, peeled top-down, must give the surface's topology — known by construction from
+/// isopeel::generators (SurfaceTruth) — with no stuck tetrahedron. Fixed seeds, modest sizes
+/// (the property versions live in property_tests/). These densities are practical ones, as
+/// in the paper's experiments: measured with `isopeel conditions`, they lie outside the
+/// conservative window 6ερ < α ≤ min(12ερ, ρ/2) (the Möbius band needs ~200k points to enter
+/// it), so they test PEEL beyond what the theorems promise; in-window samples are exercised
+/// by property_tests/theorem_properties.cpp.
+
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <isopeel/generators/catalog.hpp>
+#include <isopeel/generators/nearest_neighbours.hpp>
+#include <isopeel/generators/sampler.hpp>
+#include <isopeel/reference/alpha_complex.hpp>
+#include <isopeel/reference/peel.hpp>
+#include <isopeel/reference/surface_mesh.hpp>
+#include <isopeel/verify/topology.hpp>
+
+namespace isopeel::reference {
+namespace {
+
+struct Reconstruction {
+  std::vector<Point3> points;
+  PeelResult result;
+};
+
+Reconstruction reconstruct(const generators::Surface& surface, std::size_t n, std::uint64_t seed) {
+  generators::SamplerOptions options;
+  options.n = n;
+  options.seed = seed;
+  Reconstruction out;
+  out.points = generators::sample(surface, options).points;
+  const AlphaComplex k = alpha_complex(out.points);
+  // Independent check of the default α: generators computes the largest nearest-neighbour
+  // distance with its own grid search (no Delaunay).
+  EXPECT_DOUBLE_EQ(k.largest_nearest_neighbour_distance,
+                   generators::max_nearest_neighbour_distance(out.points));
+  EXPECT_DOUBLE_EQ(k.alpha, 6.0 * k.largest_nearest_neighbour_distance);
+  out.result = peel(k.complex, PeelOptions{}, out.points);
+  return out;
+}
+
+void expect_truth(const generators::Surface& surface, const PeelResult& r) {
+  const generators::SurfaceTruth truth = surface.truth();
+  const verify::TopologyReport t = verify::topology(r.surface);
+  EXPECT_TRUE(r.stuck.empty()) << r.stuck.size() << " stuck";
+  EXPECT_EQ(r.other_peels, 0u);
+  EXPECT_TRUE(t.manifold) << t.non_manifold_edges << " non-manifold edges, "
+                          << t.non_manifold_vertices << " non-manifold vertices";
+  EXPECT_EQ(t.components, truth.components);
+  EXPECT_EQ(t.euler_characteristic, truth.euler_characteristic);
+  EXPECT_EQ(t.boundary_loops, truth.boundary_loops);
+  EXPECT_EQ(t.orientable, truth.orientable);
+  EXPECT_TRUE(r.leftover_edges.empty());
+  EXPECT_TRUE(r.leftover_vertices.empty());
+  // χ is kept by every peel (§2.2); C_α(P) is homotopy equivalent to Σ (§2.1), so both
+  // equal χ(Σ) here.
+  EXPECT_EQ(r.before.euler_characteristic, truth.euler_characteristic);
+}
+
+// Möbius band (band:twists=1): χ = 0, 1 boundary loop, non-orientable (by construction);
+// a halfedge mesh cannot hold it, and to_surface_mesh says so.
+TEST(PeelReconstruction, MoebiusBand) {
+  const auto surface = generators::make_surface("band:twists=1");
+  const Reconstruction r = reconstruct(*surface, 3000, 1);
+  expect_truth(*surface, r.result);
+  EXPECT_FALSE(to_surface_mesh(r.result.surface, r.points).has_value());
+}
+
+// Annulus: χ = 0, 2 boundary loops, orientable; as a halfedge mesh, same faces. The open
+// cylinder is used: the catalogue's flat annulus gives exactly coplanar samples, which
+// alpha_complex() rejects (its Delaunay triangulation is 2-dimensional).
+TEST(PeelReconstruction, Annulus) {
+  const auto surface = generators::make_surface("cylinder");
+  const Reconstruction r = reconstruct(*surface, 3000, 2);
+  expect_truth(*surface, r.result);
+  const auto mesh = to_surface_mesh(r.result.surface, r.points);
+  ASSERT_TRUE(mesh.has_value());
+  EXPECT_EQ(mesh->n_faces(), r.result.surface.triangles.size());
+}
+
+// Sphere with 3 holes: χ = 2 − 3 = −1, 3 boundary loops, orientable.
+TEST(PeelReconstruction, SphereWithThreeHoles) {
+  const auto surface = generators::make_surface("sphere-holes:holes=3");
+  expect_truth(*surface, reconstruct(*surface, 4000, 3).result);
+}
+
+}  // namespace
+}  // namespace isopeel::reference
