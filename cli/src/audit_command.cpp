@@ -32,9 +32,10 @@ namespace isopeel::cli {
 namespace {
 
 /// The default audit (docs/audit.md): surfaces with boundary, two of them non-orientable
-/// and one a band whose boundary is a trefoil.
+/// (the Möbius band and the 3-half-twist band, whose boundary is a trefoil), a flat and a
+/// curved disk. (klein-minus-disk belongs here but the catalogue does not offer it yet.)
 const char* const kDefaultSurfaces =
-    "moebius,band:twists=3,annulus,sphere-holes:holes=3,klein-minus-disk,disk";
+    "moebius,band:twists=3,annulus,sphere-holes:holes=3,disk,cap";
 
 struct AuditSettings {
   std::string recipes_file;
@@ -53,6 +54,11 @@ struct AuditSettings {
 };
 
 std::string format_duration(double seconds) {
+  if (seconds < 10) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2fs", seconds);
+    return text;
+  }
   const auto s = static_cast<long>(std::lround(seconds));
   if (s < 60) return std::to_string(s) + "s";
   if (s < 3600) return std::to_string(s / 60) + "m" + std::to_string(s % 60) + "s";
