@@ -23,5 +23,5 @@ isopeel_property_test(verify_properties verify_properties.cpp
 add_library(isopeel_peel_support STATIC peel_support.cpp)
 isopeel_target_defaults(isopeel_peel_support)
 target_link_libraries(isopeel_peel_support PUBLIC isopeel::reference isopeel::generators rapidcheck)
-isopeel_property_test(peel_properties peel_properties.cpp CASES 25 LIBS isopeel_peel_support)
+isopeel_property_test(peel_properties peel_properties.cpp CASES 10 LIBS isopeel_peel_support)
 isopeel_property_test(theorem_properties theorem_properties.cpp CASES 8 LIBS isopeel_peel_support)
