@@ -218,6 +218,24 @@ TEST(AuditResume, SkipsCasesAlreadyInTheReportAndMerges) {
   EXPECT_NE(second.at("cases")[0].at("seed"), second.at("cases")[1].at("seed"));
 }
 
+// PEEL at its defaults on an easy recipe (a Möbius band, 2000 Poisson points: inside the
+// density where the measured default audit, docs/audit.md, matched on every seed) must be
+// reported as a match with the band's truth (χ = 0, one loop, non-orientable) found.
+TEST(AuditPeel, EasyRecipeIsReportedAsAMatch) {
+  const auto out = fresh_folder("peel");
+  const auto r = run_command(audit_command(
+      out, "--surfaces moebius --n 2k --seeds 1 --reconstructor peel --require-match"));
+  ASSERT_EQ(r.exit_status, 0) << r.err << r.out;
+  const auto c = case_of(read_json(out / "audit.json"), "peel");
+  EXPECT_TRUE(c.at("match").get<bool>()) << c.at("detail");
+  EXPECT_EQ(c.at("failure"), "none");
+  EXPECT_EQ(c.at("found").at("euler_characteristic"), 0);
+  EXPECT_EQ(c.at("found").at("boundary_loops"), 1);
+  EXPECT_EQ(c.at("found").at("orientable"), false);
+  EXPECT_EQ(c.at("found").at("manifold"), true);
+  EXPECT_GT(c.at("triangles").get<int>(), 0);
+}
+
 TEST(AuditCli, RequireMatchExitsOneOnAMismatchAndZeroWithout) {
   const auto out = fresh_folder("require");
   const auto args =
