@@ -153,6 +153,19 @@ TEST(AuditExternal, CrashesExitStatusNoOutputAndGarbageAreReportedAsSuch) {
   }
 }
 
+// --memory-limit is RLIMIT_AS in the child: 1 MiB cannot even load /bin/sh, so the run that
+// otherwise writes the annulus (tested above) must fail as a crash.
+TEST(AuditExternal, MemoryLimitAppliesToTheChild) {
+  const auto out = fresh_folder("memory");
+  const auto templ = fake("annulus.sh");
+  const auto r = run_command(audit_command(out,
+                                           "--surfaces disk --n 100 --seeds 1 "
+                                           "--memory-limit 1 --reconstructor " +
+                                               quote(templ)));
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_EQ(case_of(read_json(out / "audit.json"), templ).at("failure"), "crash");
+}
+
 // sleeper.sh waits on a background `sleep 60`; the timeout must kill both (the group).
 TEST(AuditExternal, TimeoutKillsTheWholeProcessGroup) {
   const auto out = fresh_folder("timeout");

@@ -34,8 +34,7 @@ namespace {
 /// The default audit (docs/audit.md): surfaces with boundary, two of them non-orientable
 /// (the Möbius band and the 3-half-twist band, whose boundary is a trefoil), a flat and a
 /// curved disk. (klein-minus-disk belongs here but the catalogue does not offer it yet.)
-const char* const kDefaultSurfaces =
-    "moebius,band:twists=3,annulus,sphere-holes:holes=3,disk,cap";
+const char* const kDefaultSurfaces = "moebius,band:twists=3,annulus,sphere-holes:holes=3,disk,cap";
 
 struct AuditSettings {
   std::string recipes_file;
@@ -214,7 +213,8 @@ void add_audit_command(CLI::App& app, CommandContext& context) {
       ->capture_default_str();
   cmd->add_option("--reconstructor", s->reconstructors,
                   "peel, afsr, scale-space, or a command template 'CMD ... {in} ... {out}' "
-                  "(repeatable; default: the three built-ins)");
+                  "(repeatable; default: the three built-ins)")
+      ->allow_extra_args(false);
   cmd->add_option("-o,--output", s->output,
                   "report folder (audit.json, audit.csv, audit.md); an existing audit.json "
                   "there is resumed")
