@@ -143,12 +143,16 @@ TEST_P(Corpus, ExitMessageAndOutputAsStated) {
     text = replace_all(std::move(text), "{dir}", dir.path().string());
     return replace_all(std::move(text), "{inputs}", kInputs.string());
   };
-  if (!in.empty()) ASSERT_TRUE(fs::exists(in)) << in;
+  if (!in.empty()) {
+    ASSERT_TRUE(fs::exists(in)) << in;
+  }
   const auto r = run_command(isopeel_executable() + " " + expand(c.command));
   const std::string context = "command: isopeel " + expand(c.command) + "\nstderr: " + r.err;
 
   EXPECT_EQ(r.exit_status, c.exit_status) << context;
-  if (c.err != "-") EXPECT_NE(r.err.find(expand(c.err)), std::string::npos) << context;
+  if (c.err != "-") {
+    EXPECT_NE(r.err.find(expand(c.err)), std::string::npos) << context;
+  }
   if (c.exit_status == 2) {
     // One line, "isopeel: " first, naming the input file (option cases name the option).
     EXPECT_EQ(r.err.rfind("isopeel: ", 0), 0u) << context;
@@ -158,7 +162,9 @@ TEST_P(Corpus, ExitMessageAndOutputAsStated) {
       EXPECT_NE(r.err.find(in), std::string::npos) << "does not name the file\n" << context;
     }
   }
-  for (const auto& s : c.out) EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
+  for (const auto& s : c.out) {
+    EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
+  }
 
   // No output left behind on error, never a temporary (.<stem>.isopeel-tmp-<pid>-<n>.<ext>).
   const auto left = entries(dir.path());
@@ -332,3 +338,4 @@ TEST(AtomicOutput, SigkillLeavesTheOldFileOrTheCompleteNewOne) {
 
 }  // namespace
 }  // namespace isopeel::tests
+
