@@ -129,6 +129,11 @@ std::string slurp(const fs::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+// gtest prints a failing parameter with this (the case name, not its bytes).
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.name;
+}
+
 class Corpus : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Corpus, ExitMessageAndOutputAsStated) {
@@ -338,4 +343,3 @@ TEST(AtomicOutput, SigkillLeavesTheOldFileOrTheCompleteNewOne) {
 
 }  // namespace
 }  // namespace isopeel::tests
-
