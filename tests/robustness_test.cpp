@@ -129,7 +129,9 @@ std::string slurp(const fs::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// gtest prints a failing parameter with this (the case name, not its bytes).
+// gtest prints a failing parameter with this (the case name, not its bytes). GoogleTest looks
+// the function up by this exact name, hence the exception to the naming scheme.
+// NOLINTNEXTLINE(readability-identifier-naming)
 void PrintTo(const Case& c, std::ostream* os) {
   *os << c.name;
 }
