@@ -17,9 +17,11 @@ struct DenseKind {
 // Kinds simplest first. The minimum counts were measured with `isopeel sample SPEC -n N`
 // and `isopeel conditions` (release build, seed 1): the smallest N of 3k, 10k, 40k whose
 // default α falls in the window. The window's α ≤ ρ/2 is what binds for thin surfaces:
-// the Möbius band (width 0.3, ρ bound 0.075) only enters it above ~200k points, too many for
-// CI under sanitizers, so the bands are not drawn here (docs/theorem_conditions.md); their
-// fixed-seed reconstruction tests run at practical densities outside the strict window.
+// the Möbius band (width 0.3, ρ bound 0.075) only enters it above ~200k points (width 0.5:
+// ~112k), too many for a property drawn many times under sanitizers, so the bands are not
+// drawn here (docs/theorem_conditions.md); fixed-seed in-window reconstructions of the Möbius
+// band (115k points) and of the sphere with 3 holes run in reference/tests
+// (PeelInWindow in peel_reconstruction_test.cpp).
 // The flat disk and annulus are not drawn either: their samples are exactly coplanar, which
 // alpha_complex() rejects (Del P is 2-dimensional); the cap and the open cylinder are their
 // curved counterparts (same topology).

@@ -4,16 +4,21 @@
 /// isopeel::generators (SurfaceTruth) — with no stuck tetrahedron. Fixed seeds, modest sizes
 /// (the property versions live in property_tests/). These densities are practical ones, as
 /// in the paper's experiments: measured with `isopeel conditions`, they lie outside the
-/// conservative window 6ερ < α ≤ min(12ερ, ρ/2) (the Möbius band needs ~200k points to enter
-/// it), so they test PEEL beyond what the theorems promise; in-window samples are exercised
-/// by property_tests/theorem_properties.cpp.
+/// conservative window 6ερ < α ≤ min(12ερ, ρ/2), so they test PEEL beyond what the theorems
+/// promise. The PeelInWindow tests take samples that measure inside the window (ε by dense
+/// evaluation, generators::measure_sample) — 20k–115k points — and assert what Theorem 3
+/// promises there; the property versions live in property_tests/theorem_properties.cpp.
 
+#include <cctype>
+#include <cstdint>
+#include <ostream>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include <isopeel/generators/catalog.hpp>
 #include <isopeel/generators/nearest_neighbours.hpp>
+#include <isopeel/generators/sample_quality.hpp>
 #include <isopeel/generators/sampler.hpp>
 #include <isopeel/reference/alpha_complex.hpp>
 #include <isopeel/reference/peel.hpp>
@@ -88,6 +93,50 @@ TEST(PeelReconstruction, SphereWithThreeHoles) {
   const auto surface = generators::make_surface("sphere-holes:holes=3");
   expect_truth(*surface, reconstruct(*surface, 4000, 3).result);
 }
+
+// Theorem 3 inside its window: Poisson-disk samples dense enough that the measured window
+// 6ερ < α ≤ min(12ερ, ρ/2) holds at the default α (asserted first: the sizes were chosen with
+// `isopeel sample SURFACE -n N --report`). Wider surfaces than the catalogue defaults keep ρ
+// large, so fewer points suffice: the Möbius band of half-width 0.5 (ρ numerical: half the
+// estimate_reach value, reach_bound_is_proven() is false for bands) needs ≈ 112k points,
+// the sphere with 3 holes of angular radius 0.4 (ρ proven, docs/surfaces.md) ≈ 80k, the open
+// cylinder (ρ = 0.5 proven) ≈ 20k.
+struct WindowCase {
+  const char* spec;
+  std::size_t n;
+  std::uint64_t seed;
+};
+
+// NOLINTNEXTLINE(readability-identifier-naming): GoogleTest looks this name up.
+void PrintTo(const WindowCase& c, std::ostream* os) {
+  *os << c.spec << " n=" << c.n << " seed=" << c.seed;
+}
+
+class PeelInWindow : public ::testing::TestWithParam<WindowCase> {};
+
+TEST_P(PeelInWindow, GivesTheTruthWithNoStuckTetrahedron) {
+  const WindowCase& c = GetParam();
+  const auto surface = generators::make_surface(c.spec);
+  const Reconstruction r = reconstruct(*surface, c.n, c.seed);
+  const generators::SampleQuality q = generators::measure_sample(*surface, r.points);
+  ASSERT_TRUE(q.in_window) << c.spec << ": 6ερ = " << q.six_epsilon_rho << ", α = " << q.alpha
+                           << ", upper = " << q.window_upper;
+  expect_truth(*surface, r.result);
+  // A halfedge mesh holds the output exactly when Σ is orientable.
+  EXPECT_EQ(to_surface_mesh(r.result.surface, r.points).has_value(), surface->truth().orientable);
+}
+
+INSTANTIATE_TEST_SUITE_P(Theorem3, PeelInWindow,
+                         ::testing::Values(WindowCase{"moebius:width=0.5", 115000, 1},
+                                           WindowCase{"sphere-holes:holes=3,angle=0.4", 90000, 2},
+                                           WindowCase{"cylinder", 20000, 3}),
+                         [](const ::testing::TestParamInfo<WindowCase>& param) {
+                           std::string name = param.param.spec;
+                           for (char& ch : name) {
+                             if (std::isalnum(static_cast<unsigned char>(ch)) == 0) ch = '_';
+                           }
+                           return name;
+                         });
 
 }  // namespace
 }  // namespace isopeel::reference
