@@ -31,13 +31,13 @@ ChartSurface::ChartSurface(ChartDefinition definition) : def_(std::move(definiti
   }
   // Area by composite Gauss-Legendre quadrature; the area-element bound on the same nodes
   // plus the cell corners.
-  constexpr std::size_t cells = 64;
-  const double hu = (d.u1 - d.u0) / cells;
-  const double hv = (d.v1 - d.v0) / cells;
+  constexpr std::size_t kAreaCells = 64;
+  const double hu = (d.u1 - d.u0) / kAreaCells;
+  const double hv = (d.v1 - d.v0) / kAreaCells;
   double area = 0.0;
   double jmax = 0.0;
-  for (std::size_t i = 0; i < cells; ++i) {
-    for (std::size_t j = 0; j < cells; ++j) {
+  for (std::size_t i = 0; i < kAreaCells; ++i) {
+    for (std::size_t j = 0; j < kAreaCells; ++j) {
       for (int a = 0; a < 4; ++a) {
         for (int b = 0; b < 4; ++b) {
           const double u = d.u0 + hu * (static_cast<double>(i) + 0.5 + 0.5 * kGaussNodes[a]);
@@ -52,8 +52,8 @@ ChartSurface::ChartSurface(ChartDefinition definition) : def_(std::move(definiti
     }
   }
   area_ = area * hu * hv / 4.0;
-  for (std::size_t i = 0; i <= cells; ++i) {
-    for (std::size_t j = 0; j <= cells; ++j) {
+  for (std::size_t i = 0; i <= kAreaCells; ++i) {
+    for (std::size_t j = 0; j <= kAreaCells; ++j) {
       Point3 su, sv;
       derivatives(d.u0 + hu * static_cast<double>(i), d.v0 + hv * static_cast<double>(j), su, sv);
       jmax = std::max(jmax, norm(cross(su, sv)));
@@ -61,13 +61,19 @@ ChartSurface::ChartSurface(ChartDefinition definition) : def_(std::move(definiti
   }
   jacobian_bound_ = 1.05 * jmax;
 
-  // Initial guesses for closest_point: the exact points of a 96×48 parameter grid.
+  // Initial guesses for closest_point: the exact points of a 96×48 parameter grid. A pole
+  // row is replaced by a row a quarter step inside: at the pole S_u = 0, so Levenberg-
+  // Marquardt started there cannot move u (its damping scales with |S_u|²) and returned the
+  // pole itself for every query near it.
   std::vector<Point3> points;
   points.reserve((kGuessU + 1) * (kGuessV + 1));
   for (std::size_t i = 0; i <= kGuessU; ++i) {
     for (std::size_t j = 0; j <= kGuessV; ++j) {
+      double row = static_cast<double>(j);
+      if (j == 0 && d.pole_at_v0) row = 0.25;
+      if (j == kGuessV && d.pole_at_v1) row = static_cast<double>(kGuessV) - 0.25;
       const Parameters p{d.u0 + (d.u1 - d.u0) * static_cast<double>(i) / kGuessU,
-                         d.v0 + (d.v1 - d.v0) * static_cast<double>(j) / kGuessV};
+                         d.v0 + (d.v1 - d.v0) * row / kGuessV};
       guess_parameters_.push_back(p);
       points.push_back(evaluate(p.u, p.v));
     }

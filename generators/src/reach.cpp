@@ -49,13 +49,27 @@ DenseSample dense_sample(const Surface& surface, std::size_t resolution) {
   s.conormals.assign(n, Point3{});
   s.tangents.assign(n, Point3{});
   std::vector<std::vector<verify::VertexId>> boundary_neighbours(n);
-  std::vector<verify::VertexId> inner_vertex(n, 0);
+  // Per boundary vertex, the sum of the inward heights of its boundary triangles (from the
+  // boundary edge towards the third vertex, orthogonal to the edge; unit length times the
+  // edge's length, so that a degenerate edge adds nothing). Unlike the direction to the third
+  // vertex itself, a height points into Σ however thin the triangle: on a clipped mesh the
+  // third vertex of a sliver next to a curved boundary can lie on the hole's side of the
+  // tangent line, which turned the conormal outside-in (sphere-holes: a ratio ~h/2 at each
+  // such vertex, the known gap of reach estimates on trimmed surfaces).
+  std::vector<Point3> inward(n, Point3{});
   for (const auto& [edge, entry] : edges) {
     if (entry.first != 1) continue;
     boundary_neighbours[edge.first].push_back(edge.second);
     boundary_neighbours[edge.second].push_back(edge.first);
-    inner_vertex[edge.first] = entry.second;
-    inner_vertex[edge.second] = entry.second;
+    const Point3& a = s.points[edge.first];
+    const Point3 along = s.points[edge.second] - a;
+    const double length2 = dot(along, along);
+    if (!(length2 > 0.0)) continue;
+    const Point3 to_third = s.points[entry.second] - a;
+    const Point3 height = to_third - (dot(to_third, along) / length2) * along;
+    const Point3 weighted = std::sqrt(length2) * normalized(height);
+    inward[edge.first] = inward[edge.first] + weighted;
+    inward[edge.second] = inward[edge.second] + weighted;
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (boundary_neighbours[i].size() != 2) continue;
@@ -66,7 +80,7 @@ DenseSample dense_sample(const Surface& surface, std::size_t resolution) {
     const Point3 w = s.points[boundary_neighbours[i][1]] - s.points[i];
     const Point3 t = normalized(dot(u, u) * w - dot(w, w) * u);
     Point3 c = normalized(cross(s.normals[i], t));
-    if (dot(c, s.points[inner_vertex[i]] - s.points[i]) > 0.0) c = -1.0 * c;
+    if (dot(c, inward[i]) > 0.0) c = -1.0 * c;
     s.tangents[i] = t;
     s.conormals[i] = c;
   }

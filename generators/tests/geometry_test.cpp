@@ -147,16 +147,46 @@ INSTANTIATE_TEST_SUITE_P(Catalog, ReachClosedForm,
                                            ReachCase{"torus:major=1,minor=0.7", 0.3},
                                            ReachCase{"sphere", 1.0}));
 
-// KNOWN GAP (fails when fixed — then assert estimate ≥ bound and ≤ 4 × bound): on the
-// clipped reference mesh of a sphere with holes, estimate_reach returns values far below the
-// proven bound (R/2) min(sin a, sin((δ − 2a)/2)) = 0.1408 (measured 0.03–0.10 depending on the
-// boundary-tangent formula), so the estimator, not the bound, is wrong there: near-coincident
-// cut vertices next to grid vertices are the suspected cause. Closed-form charts are fine
-// (ReachClosedForm above).
-TEST(Reach, KnownGapSphereHolesEstimateBelowProvenBound) {
-  const auto s = make_surface("sphere-holes:holes=3");
+// Trimmed surfaces with a proven bound: sphere-holes, (R/2) min(sin a, sin((δ − 2a)/2))
+// (docs/surfaces.md). For h ≥ 2 the bound is ρ itself: the nearest points of two rims lie on
+// the great circle through both centres and form a double normal of ∂Σ, so reach(∂Σ) ≤
+// R sin((δ − 2a)/2), and each rim is a circle of radius R sin a. The estimate on the clipped
+// mesh must therefore agree with the bound as the closed forms do: ≥ bound up to O(h²)
+// (1e-3) and ≤ 1.05 × bound. Cases: the default (bound from the rim gap), a = 0.2 (rims near
+// the chart's poles: cut vertices there come from closest_point at a pole), a = 0.15 with 5
+// holes and 12 holes on the Fibonacci spiral, radius 2, and genus-holes with g = 0.
+class ReachTrimmedProven : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ReachTrimmedProven, EstimateAgreesWithTheProvenBound) {
+  const auto s = make_surface(GetParam());
+  ASSERT_TRUE(s->reach_bound_is_proven()) << GetParam();
+  const double bound = s->reach_lower_bound();
   const double estimate = estimate_reach(*s, {.resolution = 96});
-  EXPECT_LT(estimate, s->reach_lower_bound());
+  EXPECT_GE(estimate, bound * (1.0 - 1e-3)) << GetParam();
+  EXPECT_LE(estimate, bound * 1.05) << GetParam();
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalog, ReachTrimmedProven,
+                         ::testing::Values("sphere-holes:holes=3", "sphere-holes:holes=3,angle=0.2",
+                                           "sphere-holes:holes=5,angle=0.15",
+                                           "sphere-holes:holes=12",
+                                           "sphere-holes:holes=4,angle=0.6,radius=2",
+                                           "genus-holes:genus=0,holes=2"));
+
+// A query next to a chart's pole projects onto Σ near the pole, not onto the pole itself
+// (the guess grid used to contain the pole, where Levenberg-Marquardt cannot move u). On the
+// unit sphere the nearest point of q is q/|q|.
+TEST(ClosestPoint, NearAPoleOfTheSphereChart) {
+  const auto s = make_surface("sphere");
+  for (int k = 0; k < 8; ++k) {
+    const double t = 0.3 + k * pi / 4.0;
+    for (const double z : {1.1, -0.9}) {
+      const Point3 q{0.01 * std::cos(t), 0.01 * std::sin(t), z};
+      const double n = std::hypot(q[0], q[1], q[2]);
+      const ClosestPoint c = s->closest_point(q);
+      EXPECT_LT(dist(c.point, {q[0] / n, q[1] / n, q[2] / n}), 1e-9) << k << " " << z;
+    }
+  }
 }
 
 }  // namespace
