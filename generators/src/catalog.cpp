@@ -12,6 +12,7 @@
 
 #include <isopeel/generators/catalog.hpp>
 #include <isopeel/generators/chart_surface.hpp>
+#include <isopeel/generators/holed_chart_surface.hpp>
 #include <isopeel/generators/implicit_surface.hpp>
 #include <isopeel/generators/trimmed_surface.hpp>
 #include <isopeel/verify/errors.hpp>
@@ -405,6 +406,39 @@ std::unique_ptr<Surface> make_genus2(SpecParameters& p) {
   return genus_surface(2, p.finish("genus2"));
 }
 
+/// The classical "bottle" immersion of the Klein bottle, u ∈ [0, π], v ∈ [−π/2, 3π/2]: it
+/// satisfies S(u + π, π − v) = S(u, v), so the u sides are twisted (v ↦ π − v) and v is
+/// periodic. Its only self-intersection is the circle where the neck (u ≈ 2.57) passes
+/// through the body wall; on the wall that circle is, within ±0.4%, the parameter ellipse
+/// centred at (0.48745, 0) with semi-axes (0.02498, 0.14221) (measured by Newton on
+/// S(u1, v1) = S(u2, v2), docs/surfaces.md). Removing the wall's ellipse scaled by `hole`
+/// (> 1.004) leaves an embedded Klein bottle minus a disk.
+std::unique_ptr<Surface> make_klein_minus_disk(SpecParameters& p) {
+  const double scale = p.real("hole", 2.0, 1.25, 3.0);
+  ChartDefinition c;
+  c.name = "klein-bottle-immersion";
+  c.truth = connected_surface_truth(false, 2, 0);
+  c.domain = {0.0, pi, -pi / 2.0, 3.0 * pi / 2.0, USides::Twisted, true, false, false};
+  c.evaluate = [](double u, double v) {
+    const double cu = std::cos(u), su = std::sin(u), cv = std::cos(v), sv = std::sin(v);
+    const double c2 = cu * cu, c3 = c2 * cu, c4 = c2 * c2, c5 = c4 * cu, c6 = c4 * c2, c7 = c6 * cu;
+    const double x = -2.0 / 15.0 * cu *
+                     (3.0 * cv - 30.0 * su + 90.0 * c4 * su - 60.0 * c6 * su + 5.0 * cu * cv * su);
+    const double y =
+        -1.0 / 15.0 * su *
+        (3.0 * cv - 3.0 * c2 * cv - 48.0 * c4 * cv + 48.0 * c6 * cv - 60.0 * su +
+         5.0 * cu * cv * su - 5.0 * c3 * cv * su - 80.0 * c5 * cv * su + 80.0 * c7 * cv * su);
+    const double z = 2.0 / 15.0 * (3.0 + 5.0 * cu * su) * sv;
+    return Point3{x, y, z};
+  };
+  HoledChartDefinition d;
+  d.name = p.finish("klein-minus-disk");
+  d.truth = connected_surface_truth(false, 2, 1);
+  d.chart = std::make_shared<ChartSurface>(std::move(c));
+  d.hole = {0.48745, 0.0, scale * 0.02498, scale * 0.14221};
+  return std::make_unique<HoledChartSurface>(std::move(d));
+}
+
 struct Registered {
   CatalogEntry entry;
   Factory factory;
@@ -431,6 +465,10 @@ const std::vector<Registered>& registry() {
       {{"genus-holes", "genus=2,holes=1",
         "genus-g surface (g tori smoothly joined; implicit for g ≥ 2) minus h disks"},
        make_genus_holes},
+      {{"klein-minus-disk", "hole=2",
+        "embedded Klein bottle minus a disk: the bottle immersion with the wall disk around "
+        "its self-intersection removed (hole = size relative to that circle)"},
+       make_klein_minus_disk},
       {{"heightfield", "amplitude=0.2,frequency=2,radius=1",
         "graph of A cos(ωx) cos(ωy) over a disk"},
        make_heightfield},

@@ -9,6 +9,7 @@
 #include <isopeel/generators/reach.hpp>
 #include <isopeel/verify/errors.hpp>
 
+#include "gauss_legendre.hpp"
 #include "vec3.hpp"
 
 namespace isopeel::generators {
@@ -18,10 +19,6 @@ using namespace detail;
 namespace {
 constexpr std::size_t kGuessU = 96;
 constexpr std::size_t kGuessV = 48;
-constexpr double kGaussNodes[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563,
-                                   0.8611363115940526};
-constexpr double kGaussWeights[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
-                                     0.3478548451374538};
 }  // namespace
 
 ChartSurface::ChartSurface(ChartDefinition definition) : def_(std::move(definition)) {
@@ -165,9 +162,28 @@ bool ChartSurface::on_boundary(const Parameters& p) const {
   return false;
 }
 
+double ChartSurface::area_element(double u, double v) const {
+  Point3 su, sv;
+  derivatives(u, v, su, sv);
+  return norm(cross(su, sv));
+}
+
 ClosestPoint ChartSurface::closest_point(const Point3& query) const {
+  return foot(query, descend(query, guess_parameters_[guess_grid_->nearest(query)]));
+}
+
+ClosestPoint ChartSurface::foot(const Point3& query, ChartParameters p) const {
+  ClosestPoint result;
+  result.point = evaluate(p.u, p.v);
+  result.normal = normal(p.u, p.v);
+  result.distance = distance(result.point, query);
+  result.on_boundary = on_boundary(p);
+  return result;
+}
+
+ChartParameters ChartSurface::descend(const Point3& query, ChartParameters start) const {
   const auto& d = def_.domain;
-  Parameters p = guess_parameters_[guess_grid_->nearest(query)];
+  Parameters p = start;
   auto cost_of = [&](const Parameters& q) {
     const Point3 r = evaluate(q.u, q.v) - query;
     return dot(r, r);
@@ -262,12 +278,7 @@ ClosestPoint ChartSurface::closest_point(const Point3& query) const {
     if (!(trial_size < size)) break;
     p = trial;
   }
-  ClosestPoint result;
-  result.point = evaluate(p.u, p.v);
-  result.normal = normal(p.u, p.v);
-  result.distance = distance(result.point, query);
-  result.on_boundary = on_boundary(p);
-  return result;
+  return p;
 }
 
 double ChartSurface::reach_lower_bound() const {
@@ -276,16 +287,19 @@ double ChartSurface::reach_lower_bound() const {
   return numeric_reach_;
 }
 
-SurfacePoint ChartSurface::random_point(Engine& engine) const {
+ChartParameters ChartSurface::random_parameters(Engine& engine) const {
   const auto& d = def_.domain;
   for (;;) {
     const double u = uniform(engine, d.u0, d.u1);
     const double v = uniform(engine, d.v0, d.v1);
     const double accept = uniform01(engine);
-    Point3 su, sv;
-    derivatives(u, v, su, sv);
-    if (accept * jacobian_bound_ < norm(cross(su, sv))) return {evaluate(u, v), normal(u, v)};
+    if (accept * jacobian_bound_ < area_element(u, v)) return {u, v};
   }
+}
+
+SurfacePoint ChartSurface::random_point(Engine& engine) const {
+  const ChartParameters p = random_parameters(engine);
+  return {evaluate(p.u, p.v), normal(p.u, p.v)};
 }
 
 ReferenceMesh ChartSurface::reference_mesh(std::size_t resolution) const {
@@ -311,12 +325,30 @@ ReferenceMesh ChartSurface::reference_mesh(std::size_t resolution) const {
   const double ratio = length(false) / std::max(length(true), 1e-300);
   const std::size_t nv =
       std::max<std::size_t>(4, static_cast<std::size_t>(std::lround(ratio * double(nu))));
+  std::vector<double> us(nu + 1), vs(nv + 1);
+  for (std::size_t i = 0; i <= nu; ++i) {
+    us[i] = d.u0 + (d.u1 - d.u0) * static_cast<double>(i) / static_cast<double>(nu);
+  }
+  for (std::size_t j = 0; j <= nv; ++j) {
+    vs[j] = d.v0 + (d.v1 - d.v0) * static_cast<double>(j) / static_cast<double>(nv);
+  }
+  return grid_mesh(us, vs).mesh;
+}
 
+ChartMesh ChartSurface::grid_mesh(const std::vector<double>& us,
+                                  const std::vector<double>& vs) const {
+  const auto& d = def_.domain;
+  if (us.size() < 2 || vs.size() < 2) {
+    throw InputError(def_.name + ": a grid mesh needs at least 2 lines in each direction");
+  }
+  const std::size_t nu = us.size() - 1;
+  const std::size_t nv = vs.size() - 1;
   // Grid node (i, j), i ∈ [0, nu], j ∈ [0, nv], to its vertex after the identifications.
   const std::size_t cols = d.u_sides == USides::Open ? nu + 1 : nu;
   const std::size_t rows = d.v_periodic ? nv : nv + 1;
   std::vector<std::int64_t> id(cols * rows, -1);
-  ReferenceMesh mesh;
+  ChartMesh result;
+  ReferenceMesh& mesh = result.mesh;
   std::int64_t pole0 = -1, pole1 = -1;
   auto vertex = [&](std::size_t i, std::size_t j) -> verify::VertexId {
     if (i == nu && d.u_sides != USides::Open) {
@@ -324,14 +356,13 @@ ReferenceMesh ChartSurface::reference_mesh(std::size_t resolution) const {
       if (d.u_sides == USides::Twisted) j = nv - j;
     }
     if (j == nv && d.v_periodic) j = 0;
-    const double u = d.u0 + (d.u1 - d.u0) * static_cast<double>(i) / static_cast<double>(nu);
-    const double v = d.v0 + (d.v1 - d.v0) * static_cast<double>(j) / static_cast<double>(nv);
     std::int64_t* slot = &id[i * rows + j];
     if (j == 0 && d.pole_at_v0) slot = &pole0;
     if (j == nv && d.pole_at_v1) slot = &pole1;
     if (*slot < 0) {
       *slot = static_cast<std::int64_t>(mesh.positions.size());
-      mesh.positions.push_back(evaluate(u, v));
+      mesh.positions.push_back(evaluate(us[i], vs[j]));
+      result.parameters.push_back({us[i], vs[j]});
     }
     return static_cast<verify::VertexId>(*slot);
   };
@@ -345,7 +376,7 @@ ReferenceMesh ChartSurface::reference_mesh(std::size_t resolution) const {
     }
   }
   mesh.complex.vertex_count = mesh.positions.size();
-  return mesh;
+  return result;
 }
 
 }  // namespace isopeel::generators

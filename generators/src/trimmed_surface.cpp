@@ -1,12 +1,12 @@
 /// \file trimmed_surface.cpp
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 #include <isopeel/generators/reach.hpp>
 #include <isopeel/generators/trimmed_surface.hpp>
 #include <isopeel/verify/errors.hpp>
 
+#include "clip_mesh.hpp"
 #include "mesh_area.hpp"
 #include "vec3.hpp"
 
@@ -84,62 +84,16 @@ ReferenceMesh TrimmedSurface::reference_mesh(std::size_t resolution) const {
     };
     std::vector<double> g(mesh.positions.size());
     for (std::size_t i = 0; i < g.size(); ++i) g[i] = level(mesh.positions[i]);
-    std::unordered_map<std::uint64_t, verify::VertexId> cut;
-    const auto cut_vertex = [&](verify::VertexId a, verify::VertexId b) {
-      const std::uint64_t key = (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
-      const auto it = cut.find(key);
-      if (it != cut.end()) return it->second;
+    clip_mesh(mesh, g, [&](verify::VertexId inside, verify::VertexId outside) {
       // Bisection for the sphere crossing on the chord, then onto the circle.
-      Point3 in = mesh.positions[a], out = mesh.positions[b];
-      if (g[a] >= 0.0) std::swap(in, out);
+      Point3 in = mesh.positions[inside], out = mesh.positions[outside];
       for (int k = 0; k < 50; ++k) {
         const Point3 mid = 0.5 * (in + out);
         (level(mid) < 0.0 ? in : out) = mid;
       }
-      mesh.positions.push_back(onto_circle(0.5 * (in + out), hole));
-      const auto id = static_cast<verify::VertexId>(mesh.positions.size() - 1);
-      cut.emplace(key, id);
-      return id;
-    };
-    std::vector<verify::Triangle> kept;
-    kept.reserve(mesh.complex.triangles.size());
-    for (const auto& t : mesh.complex.triangles) {
-      int removed = 0;
-      for (const auto v : t) removed += g[v] < 0.0 ? 1 : 0;
-      if (removed == 0) {
-        kept.push_back(t);
-      } else if (removed == 1 || removed == 2) {
-        // Rotate so that t[0] is the lone vertex (removed when removed == 1, kept otherwise).
-        int lone = 0;
-        for (int k = 0; k < 3; ++k) {
-          if ((g[t[k]] < 0.0) == (removed == 1)) lone = k;
-        }
-        const auto a = t[lone], b = t[(lone + 1) % 3], c = t[(lone + 2) % 3];
-        const auto ab = cut_vertex(a, b), ac = cut_vertex(a, c);
-        if (removed == 1) {
-          kept.push_back({ab, b, c});
-          kept.push_back({ab, c, ac});
-        } else {
-          kept.push_back({a, ab, ac});
-        }
-      }
-    }
-    mesh.complex.triangles = std::move(kept);
+      return onto_circle(0.5 * (in + out), hole);
+    });
   }
-  // Drop the vertices no triangle uses any more.
-  std::vector<std::int64_t> remap(mesh.positions.size(), -1);
-  std::vector<Point3> positions;
-  for (auto& t : mesh.complex.triangles) {
-    for (auto& v : t) {
-      if (remap[v] < 0) {
-        remap[v] = static_cast<std::int64_t>(positions.size());
-        positions.push_back(mesh.positions[v]);
-      }
-      v = static_cast<verify::VertexId>(remap[v]);
-    }
-  }
-  mesh.positions = std::move(positions);
-  mesh.complex.vertex_count = mesh.positions.size();
   return mesh;
 }
 

@@ -24,7 +24,8 @@ struct Expected {
 
 // χ from the construction: disk/cap/heightfield = 1 (a disk); annulus, cylinder, even band =
 // 0 with 2 boundary circles; odd band = 0 with 1 boundary circle, non-orientable (Möbius);
-// sphere with h holes: 2 − h; torus with h holes: −h; genus g with h holes: 2 − 2g − h.
+// sphere with h holes: 2 − h; torus with h holes: −h; genus g with h holes: 2 − 2g − h;
+// Klein bottle (χ = 0, non-orientable) minus a disk: −1 with 1 boundary circle.
 class CatalogTruth : public ::testing::TestWithParam<Expected> {};
 
 TEST_P(CatalogTruth, ReferenceMeshVerifiesToTruth) {
@@ -65,6 +66,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Expected{"torus-holes:holes=1", -1, 1, true, 64},
                       Expected{"genus-holes:genus=2,holes=1", -3, 1, true, 60},
                       Expected{"genus-holes:genus=3,holes=2", -6, 2, true, 80},
+                      Expected{"klein-minus-disk", -1, 1, false, 32},
+                      Expected{"klein-minus-disk:hole=1.25", -1, 1, false, 64},
+                      Expected{"klein-minus-disk:hole=3", -1, 1, false, 16},
                       Expected{"heightfield", 1, 1, true, 24}, Expected{"sphere", 2, 0, true, 16},
                       Expected{"torus", 0, 0, true, 24}, Expected{"genus2", -2, 0, true, 60}));
 
@@ -96,6 +100,18 @@ TEST(Catalog, BadParametersAreInputErrors) {
   EXPECT_THROW((void)make_surface("sphere-holes:holes=0"), InputError);
   EXPECT_THROW((void)make_surface("disk:radius"), InputError);
   EXPECT_THROW((void)make_surface("cap:angle=2"), InputError);
+  // The trim must contain the self-intersection circle (hole > 1.004) with a margin.
+  EXPECT_THROW((void)make_surface("klein-minus-disk:hole=1"), InputError);
+  EXPECT_THROW((void)make_surface("klein-minus-disk:hole=4"), InputError);
+}
+
+// Issue 4's surface: 2 crosscaps (k = 2 − χ − b = 2 − (−1) − 1), verify's name for it.
+TEST(Catalog, KleinMinusDiskTruth) {
+  const SurfaceTruth truth = make_surface("klein-minus-disk")->truth();
+  EXPECT_FALSE(truth.orientable);
+  EXPECT_EQ(truth.crosscaps, 2);
+  EXPECT_EQ(truth.genus, std::nullopt);
+  EXPECT_EQ(truth.classification, "Klein bottle minus a disk");
 }
 
 // The truth JSON has the keys `isopeel verify --json` prints (topology.hpp's to_json).

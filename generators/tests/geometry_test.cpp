@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <isopeel/generators/catalog.hpp>
+#include <isopeel/generators/holed_chart_surface.hpp>
+#include <isopeel/generators/nearest_neighbours.hpp>
 #include <isopeel/generators/random.hpp>
 #include <isopeel/generators/reach.hpp>
 #include <isopeel/generators/trimmed_surface.hpp>
@@ -37,9 +39,7 @@ TEST(Area, ChartsMatchClosedForms) {
 // The sphere-with-holes area is a closed form (4πR² − h 2πR²(1 − cos a)); compare it with the
 // area of its clipped reference mesh, an independent computation (inscribed triangles: the
 // mesh area is below the true one by O(h²), here < 0.2%).
-TEST(Area, SphereHolesClosedFormMatchesClippedMesh) {
-  const auto s = make_surface("sphere-holes:holes=3");
-  const auto mesh = s->reference_mesh(192);
+double mesh_area(const ReferenceMesh& mesh) {
   double area = 0.0;
   for (const auto& t : mesh.complex.triangles) {
     const auto& a = mesh.positions[t[0]];
@@ -49,7 +49,23 @@ TEST(Area, SphereHolesClosedFormMatchesClippedMesh) {
     area += 0.5 * std::hypot(u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
                              u[0] * v[1] - u[1] * v[0]);
   }
+  return area;
+}
+
+TEST(Area, SphereHolesClosedFormMatchesClippedMesh) {
+  const auto s = make_surface("sphere-holes:holes=3");
+  const double area = mesh_area(s->reference_mesh(192));
   EXPECT_NEAR(area, s->area(), 2e-3 * s->area());
+  EXPECT_LT(area, s->area());
+}
+
+// Klein bottle minus a disk: chart quadrature minus the hole's polar quadrature against the
+// clipped mesh (inscribed triangles, O(h²) below: measured 24.040 at 96, 24.058 at 192 vs
+// 24.064; Richardson from the two meshes gives 24.0643). 1e-3 relative at resolution 192.
+TEST(Area, KleinMinusDiskQuadratureMatchesClippedMesh) {
+  const auto s = make_surface("klein-minus-disk");
+  const double area = mesh_area(s->reference_mesh(192));
+  EXPECT_NEAR(area, s->area(), 1e-3 * s->area());
   EXPECT_LT(area, s->area());
 }
 
@@ -75,8 +91,8 @@ TEST_P(PushedOff, ClosestPointReturnsTheOriginalPoint) {
 INSTANTIATE_TEST_SUITE_P(Catalog, PushedOff,
                          ::testing::Values("disk", "cap", "annulus", "cylinder", "moebius",
                                            "band:twists=3", "sphere", "torus", "heightfield",
-                                           "sphere-holes:holes=3", "torus-holes:holes=2",
-                                           "genus2"));
+                                           "sphere-holes:holes=3", "torus-holes:holes=2", "genus2",
+                                           "klein-minus-disk"));
 
 // Boundary: a point of the unit disk's rim pushed outward in the plane projects back onto the
 // rim (the nearest point of a disk to an outside point in its plane is radial).
@@ -114,6 +130,101 @@ TEST(ClosestPoint, SphereHoleRimIsClamped) {
     EXPECT_LT(dist(c.point, x), 1e-6);
     EXPECT_TRUE(c.on_boundary);
   }
+}
+
+// The rim of the Klein bottle's hole: a rim point x pushed by δ along the outward conormal c
+// (in the tangent plane, orthogonal to the rim, towards the hole) has x as its nearest point
+// of Σ for δ below ρ (first-order condition at ∂Σ, and nothing else of Σ within ρ).
+TEST(ClosestPoint, KleinHoleRimIsClamped) {
+  const auto s = make_surface("klein-minus-disk");
+  const auto* holed = dynamic_cast<const HoledChartSurface*>(s.get());
+  ASSERT_NE(holed, nullptr);
+  const auto& chart = holed->chart();
+  const auto& hole = holed->hole();
+  const double delta = 0.3 * s->reach_lower_bound();
+  for (int k = 0; k < 16; ++k) {
+    const double theta = 0.1 + k * pi / 8.0;
+    const auto at = [&](double t, double scale) {
+      return chart.evaluate(hole.center_u + scale * hole.semi_u * std::cos(t),
+                            hole.center_v + scale * hole.semi_v * std::sin(t));
+    };
+    const Point3 x = at(theta, 1.0);
+    const Point3 a = at(theta + 1e-6, 1.0), b = at(theta - 1e-6, 1.0), in = at(theta, 0.9);
+    const Point3 tangent{a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+    const Point3 n = chart.normal(hole.center_u + hole.semi_u * std::cos(theta),
+                                  hole.center_v + hole.semi_v * std::sin(theta));
+    Point3 c{n[1] * tangent[2] - n[2] * tangent[1], n[2] * tangent[0] - n[0] * tangent[2],
+             n[0] * tangent[1] - n[1] * tangent[0]};
+    const double length = std::hypot(c[0], c[1], c[2]);
+    const double side = c[0] * (in[0] - x[0]) + c[1] * (in[1] - x[1]) + c[2] * (in[2] - x[2]);
+    for (auto& e : c) e *= (side > 0.0 ? 1.0 : -1.0) / length;
+    const Point3 q{x[0] + delta * c[0], x[1] + delta * c[1], x[2] + delta * c[2]};
+    const ClosestPoint foot = s->closest_point(q);
+    EXPECT_LT(dist(foot.point, x), 1e-6) << k;
+    EXPECT_NEAR(foot.distance, delta, 1e-6) << k;
+    EXPECT_TRUE(foot.on_boundary) << k;
+  }
+}
+
+// Embeddedness of klein-minus-disk: on a dense parameter grid outside the hole (800 × 400,
+// spacing ≤ 0.02 in R³), no two points closer than 0.02 in R³ are far apart in parameters
+// (parameter distance ≥ 0.5, with the twisted seam (u, v) ≡ (u + π, π − v) and v periodic;
+// near points of one sheet are within 0.02 / min |S_v| ≈ 0.3 of each other, |S_v| ≥ 0.067 the
+// narrowest tube radius). The same check on the whole chart (the immersed Klein bottle) finds
+// the self-intersection circle, so it can fail.
+std::size_t far_apart_close_pairs(const HoledChartSurface& s, bool with_hole) {
+  const auto& chart = s.chart();
+  const auto& d = chart.domain();
+  std::vector<Point3> points;
+  std::vector<ChartParameters> parameters;
+  constexpr int kU = 800, kV = 400;
+  for (int i = 0; i < kU; ++i) {
+    for (int j = 0; j < kV; ++j) {
+      const ChartParameters p{d.u0 + (d.u1 - d.u0) * (i + 0.5) / kU,
+                              d.v0 + (d.v1 - d.v0) * (j + 0.5) / kV};
+      if (with_hole && s.hole().level(p) < 0.0) continue;
+      parameters.push_back(p);
+      points.push_back(chart.evaluate(p.u, p.v));
+    }
+  }
+  const auto periodic = [&](double a) {
+    const double period = d.v1 - d.v0;
+    a = std::fmod(std::abs(a), period);
+    return std::min(a, period - a);
+  };
+  const auto parameter_distance = [&](const ChartParameters& a, const ChartParameters& b) {
+    const double direct = std::abs(a.u - b.u) + periodic(a.v - b.v);
+    const double twisted = (pi - std::abs(a.u - b.u)) + periodic(a.v - (pi - b.v));
+    return std::min(direct, twisted);
+  };
+  const PointGrid grid(points);
+  std::size_t found = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    grid.for_each_within(points[i], 0.02, [&](std::size_t j) {
+      if (j > i && parameter_distance(parameters[i], parameters[j]) >= 0.5) ++found;
+    });
+  }
+  return found;
+}
+
+TEST(Embedding, KleinMinusDiskHasNoSelfIntersection) {
+  for (const char* spec :
+       {"klein-minus-disk:hole=1.25", "klein-minus-disk", "klein-minus-disk:hole=3"}) {
+    const auto s = make_surface(spec);
+    const auto* holed = dynamic_cast<const HoledChartSurface*>(s.get());
+    ASSERT_NE(holed, nullptr);
+    EXPECT_EQ(far_apart_close_pairs(*holed, true), 0U) << spec;
+  }
+  const auto s = make_surface("klein-minus-disk");
+  EXPECT_GT(far_apart_close_pairs(dynamic_cast<const HoledChartSurface&>(*s), false), 0U);
+}
+
+// The Klein bottle's bound is numerical: half the estimate, and not claimed as proven.
+TEST(Reach, KleinMinusDiskBoundIsHalfTheEstimate) {
+  const auto s = make_surface("klein-minus-disk");
+  EXPECT_FALSE(s->reach_bound_is_proven());
+  EXPECT_DOUBLE_EQ(s->reach_lower_bound(), 0.5 * estimate_reach(*s));
+  EXPECT_GT(s->reach_lower_bound(), 0.0);
 }
 
 // Reach: ρ = min{reach Σ, reach ∂Σ / 2} (reach.hpp). Closed forms (docs/surfaces.md): disk

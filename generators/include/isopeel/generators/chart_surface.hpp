@@ -31,6 +31,18 @@ struct ChartDomain {
   bool pole_at_v1 = false;  ///< S(u, v1) is one point for every u
 };
 
+/// A point (u, v) of the parameter rectangle.
+struct ChartParameters {
+  double u = 0.0, v = 0.0;
+};
+
+/// A reference mesh of a chart with the parameters of each vertex (for a vertex on a seam or
+/// a pole, those of one of its preimages).
+struct ChartMesh {
+  ReferenceMesh mesh;
+  std::vector<ChartParameters> parameters;
+};
+
 /// Everything that defines a chart surface.
 struct ChartDefinition {
   std::string name;  ///< canonical spec (Surface::name())
@@ -61,9 +73,16 @@ class ChartSurface final : public Surface {
   /// `resolution` columns along u, and rows along v in proportion to the lengths of the two
   /// parameter directions (at least 4). Seams and poles share vertices.
   [[nodiscard]] ReferenceMesh reference_mesh(std::size_t resolution) const override;
+  /// The grid mesh on the parameter lines u = us[i], v = vs[j], seams and poles sharing
+  /// vertices. \pre us and vs increasing, from u0 to u1 and v0 to v1, at least 2 lines each;
+  /// for twisted u sides vs symmetric (vs[n − j] = v0 + v1 − vs[j]). Complexity: O(|us|·|vs|).
+  [[nodiscard]] ChartMesh grid_mesh(const std::vector<double>& us,
+                                    const std::vector<double>& vs) const;
   /// Rejection sampling: (u, v) uniform on the rectangle, accepted with probability
   /// |S_u × S_v| / J with J = 1.05 × the largest area element on a fine grid.
   [[nodiscard]] SurfacePoint random_point(Engine& engine) const override;
+  /// The parameters of one random_point draw (same distribution, same engine use).
+  [[nodiscard]] ChartParameters random_parameters(Engine& engine) const;
   [[nodiscard]] std::array<Point3, 2> bounding_box() const override { return box_; }
 
   /// The exact point S(u, v).
@@ -71,11 +90,15 @@ class ChartSurface final : public Surface {
   /// Unit normal S_u × S_v / |S_u × S_v| (at a pole: the limit, from a point nudged inward).
   [[nodiscard]] Point3 normal(double u, double v) const;
   [[nodiscard]] const ChartDomain& domain() const { return def_.domain; }
+  /// The area element |S_u × S_v| (central differences).
+  [[nodiscard]] double area_element(double u, double v) const;
+  /// The local minimiser of |S − query|² reached from `start` (the descent of closest_point).
+  [[nodiscard]] ChartParameters descend(const Point3& query, ChartParameters start) const;
+  /// The ClosestPoint record of the foot S(p) of `query`.
+  [[nodiscard]] ClosestPoint foot(const Point3& query, ChartParameters p) const;
 
  private:
-  struct Parameters {
-    double u, v;
-  };
+  using Parameters = ChartParameters;
   void derivatives(double u, double v, Point3& su, Point3& sv) const;
   [[nodiscard]] Parameters wrap(Parameters p) const;
   [[nodiscard]] bool on_boundary(const Parameters& p) const;
