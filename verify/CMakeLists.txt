@@ -7,6 +7,7 @@ isopeel_library(verify SOURCES
   src/topology.cpp
   src/orientation.cpp
   src/expectation.cpp
+  src/file_extension.cpp
   src/homology.cpp
   src/openmesh_interop.cpp
   src/coincident_vertices.cpp

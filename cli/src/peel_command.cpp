@@ -2,11 +2,7 @@
 /// `isopeel peel POINTS -o OUT`: PEEL(P, α) (paper §3.4) — the α-complex of the points,
 /// peeled top-down, the remaining triangles written as a mesh, with a topology summary.
 
-#include <algorithm>
-#include <cctype>
 #include <chrono>
-#include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -22,6 +18,7 @@
 #include <isopeel/reference/sequence_io.hpp>
 #include <isopeel/verify/errors.hpp>
 #include <isopeel/verify/expectation.hpp>
+#include <isopeel/verify/file_extension.hpp>
 #include <isopeel/verify/mesh_writer.hpp>
 #include <isopeel/verify/orientation.hpp>
 #include <isopeel/verify/point_io.hpp>
@@ -47,35 +44,6 @@ struct PeelArguments {
   bool json = false;
   bool parallel = false;
 };
-
-std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
-nlohmann::json parse_expectation(const std::string& text, const std::string& source) {
-  try {
-    nlohmann::json expected = nlohmann::json::parse(text);
-    if (!expected.is_object()) {
-      throw InputError(source + ": the expectation is not a JSON object");
-    }
-    return expected;
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(source + ": not valid JSON (" + std::string(e.what()) + ")");
-  }
-}
-
-std::optional<nlohmann::json> load_expectation(const PeelArguments& args) {
-  if (!args.expect.empty()) return parse_expectation(args.expect, "--expect");
-  if (args.expect_file.empty()) return std::nullopt;
-  std::ifstream in(args.expect_file, std::ios::binary);
-  if (!in) throw InputError(args.expect_file + ": cannot open the expectation file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_expectation(text.str(), args.expect_file);
-}
 
 // The keys an expectation may name besides the output's topology report.
 constexpr const char* kPeelKeys[] = {
@@ -108,13 +76,14 @@ class Progress {
 
 int run_peel(const PeelArguments& args) {
   // Everything that can be bad input is checked before any output is written.
-  const std::string ext = lower_extension(args.output);
+  const std::string ext = verify::lower_extension(args.output);
   if (ext != ".off" && ext != ".ply" && ext != ".obj") {
     throw InputError(args.output + ": unknown output format '" + ext +
                      "' (expected .off, .ply or .obj)");
   }
   const reference::PeelOrder order = reference::parse_peel_order(args.order);
-  const std::optional<nlohmann::json> expected = load_expectation(args);
+  const std::optional<nlohmann::json> expected =
+      verify::read_expectation(args.expect, args.expect_file);
   if (expected) {
     // Unknown keys are bad usage: reject them before any work or output.
     nlohmann::json keys_only = verify::to_json(verify::TopologyReport{});

@@ -2,12 +2,10 @@
 /// `isopeel verify FILE...`: read each mesh as raw indexed faces, report its topology
 /// (verify/topology.hpp) as a table or JSON, and compare it with an expectation.
 
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -32,28 +30,6 @@ struct VerifyArguments {
   bool json = false;
   bool merge_coincident = false;
 };
-
-nlohmann::json parse_expectation(const std::string& text, const std::string& source) {
-  try {
-    nlohmann::json expected = nlohmann::json::parse(text);
-    if (!expected.is_object()) {
-      throw InputError(source + ": the expectation is not a JSON object");
-    }
-    return expected;
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(source + ": not valid JSON (" + std::string(e.what()) + ")");
-  }
-}
-
-std::optional<nlohmann::json> load_expectation(const VerifyArguments& args) {
-  if (!args.expect.empty()) return parse_expectation(args.expect, "--expect");
-  if (args.expect_file.empty()) return std::nullopt;
-  std::ifstream in(args.expect_file, std::ios::binary);
-  if (!in) throw InputError(args.expect_file + ": cannot open the expectation file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_expectation(text.str(), args.expect_file);
-}
 
 /// The full report of one file: topology plus the reader's counts.
 nlohmann::json report_of(const std::string& file, bool merge_coincident) {
@@ -80,28 +56,10 @@ std::string text_of(const nlohmann::json& value) {
 
 void print_table(std::ostream& out, const nlohmann::json& r) {
   out << r["file"].get<std::string>() << ": " << r["classification"].get<std::string>() << '\n';
-  const char* rows[] = {"vertices",
-                        "edges",
-                        "faces",
-                        "euler_characteristic",
-                        "components",
-                        "boundary_edges",
-                        "boundary_loops",
-                        "boundary_cycles",
-                        "orientable",
-                        "manifold",
-                        "non_manifold_edges",
-                        "non_manifold_vertices",
-                        "genus",
-                        "crosscaps",
-                        "degenerate_faces",
-                        "duplicate_faces",
-                        "unreferenced_vertices",
-                        "coincident_vertices",
-                        "polygons_triangulated",
-                        "collapsed_triangles"};
-  for (const char* key : rows) {
-    if (!r.contains(key)) continue;
+  // Every scalar key of the report, in topology_report_keys() order; the classification is
+  // the heading and per_component the lines below.
+  for (const std::string& key : verify::topology_report_keys()) {
+    if (!r.contains(key) || key == "classification" || !r[key].is_primitive()) continue;
     out << "  " << std::left << std::setw(24) << key << text_of(r[key]) << '\n';
   }
   if (r["per_component"].size() > 1) {
@@ -124,12 +82,12 @@ nlohmann::json mismatches_json(const std::vector<verify::Mismatch>& mismatches) 
 }
 
 int run_verify(const VerifyArguments& args) {
-  const std::optional<nlohmann::json> expected = load_expectation(args);
+  const std::optional<nlohmann::json> expected =
+      verify::read_expectation(args.expect, args.expect_file);
   if (expected) {
     // Unknown keys are bad usage: reject them before reading any file.
     nlohmann::json keys_only = verify::to_json(verify::TopologyReport{});
     keys_only["file"] = "";
-    keys_only["collapsed_triangles"] = 0;
     (void)verify::compare_to_expectation(keys_only, *expected);
   }
   int status = kExitOk;

@@ -1,15 +1,30 @@
 /// \file expectation.cpp
-/// compare_to_expectation(): key-by-key, per_component by a one-to-one assignment.
+/// compare_to_expectation(): key-by-key, per_component by a one-to-one assignment;
+/// read_expectation(): the --expect / --expect-file JSON of the commands.
 
 #include <algorithm>
 #include <cstddef>
+#include <fstream>
 #include <functional>
+#include <sstream>
 
 #include <isopeel/verify/errors.hpp>
 #include <isopeel/verify/expectation.hpp>
 
 namespace isopeel::verify {
 namespace {
+
+nlohmann::json parse_expectation(const std::string& text, const std::string& source) {
+  try {
+    nlohmann::json expected = nlohmann::json::parse(text);
+    if (!expected.is_object()) {
+      throw InputError(source + ": the expectation is not a JSON object");
+    }
+    return expected;
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(source + ": not valid JSON (" + std::string(e.what()) + ")");
+  }
+}
 
 bool is_known(const std::string& key, const nlohmann::json& report) {
   const auto& keys = topology_report_keys();
@@ -74,7 +89,8 @@ const std::vector<std::string>& topology_report_keys() {
                                              "unreferenced_vertices",
                                              "per_component",
                                              "coincident_vertices",
-                                             "polygons_triangulated"};
+                                             "polygons_triangulated",
+                                             "collapsed_triangles"};
   return keys;
 }
 
@@ -113,6 +129,17 @@ std::vector<Mismatch> compare_to_expectation(const nlohmann::json& report,
     }
   }
   return mismatches;
+}
+
+std::optional<nlohmann::json> read_expectation(const std::string& inline_json,
+                                               const std::string& path) {
+  if (!inline_json.empty()) return parse_expectation(inline_json, "--expect");
+  if (path.empty()) return std::nullopt;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the expectation file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_expectation(text.str(), path);
 }
 
 }  // namespace isopeel::verify

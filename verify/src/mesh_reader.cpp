@@ -1,24 +1,15 @@
-#include <algorithm>
-#include <cctype>
+/// \file mesh_reader.cpp
+/// read_polygon_mesh(): one strict reader per extension (io/mesh_formats.hpp).
+
 #include <string>
 
 #include <isopeel/verify/errors.hpp>
+#include <isopeel/verify/file_extension.hpp>
 #include <isopeel/verify/mesh_reader.hpp>
 
 #include "io/mesh_formats.hpp"
 
 namespace isopeel::verify {
-
-namespace {
-
-std::string lower_extension(const std::filesystem::path& path) {
-  std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
-}
-
-}  // namespace
 
 PolygonMesh read_polygon_mesh(const std::filesystem::path& path) {
   const std::string source = path.string();

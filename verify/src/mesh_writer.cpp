@@ -1,11 +1,10 @@
-#include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <string>
 
 #include <isopeel/verify/atomic_file.hpp>
 #include <isopeel/verify/errors.hpp>
+#include <isopeel/verify/file_extension.hpp>
 #include <isopeel/verify/mesh_writer.hpp>
 
 #include "io/output_buffer.hpp"
@@ -13,13 +12,6 @@
 namespace isopeel::verify {
 
 namespace {
-
-std::string lower_extension(const std::filesystem::path& path) {
-  std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
-}
 
 void check_preconditions(const std::string& target, const std::vector<Point3>& positions,
                          const TriangleComplex& complex) {

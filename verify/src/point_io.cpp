@@ -1,10 +1,9 @@
-#include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <string>
 
 #include <isopeel/verify/atomic_file.hpp>
 #include <isopeel/verify/errors.hpp>
+#include <isopeel/verify/file_extension.hpp>
 #include <isopeel/verify/point_io.hpp>
 
 #include "io/mesh_formats.hpp"
@@ -14,13 +13,6 @@
 namespace isopeel::verify {
 
 namespace {
-
-std::string lower_extension(const std::filesystem::path& path) {
-  std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
-}
 
 std::vector<Point3> read_xyz(const std::string& source, std::string_view bytes) {
   std::vector<Point3> points;

@@ -1,6 +1,7 @@
 /// \file expectation_test.cpp
 /// compare_to_expectation() on reports built from complexes whose topology the test knows
-/// by construction (a 2 × 3 grid disk, a Möbius band, a disk + torus union).
+/// by construction (a 2 × 3 grid disk, a Möbius band, a disk + torus union); read_expectation()
+/// on inline text and files written by the test.
 
 #include <gtest/gtest.h>
 
@@ -8,6 +9,7 @@
 #include <isopeel/verify/expectation.hpp>
 #include <isopeel/verify/topology.hpp>
 
+#include "io_fixtures.hpp"
 #include "surface_builders.hpp"
 
 namespace isopeel::verify {
@@ -90,6 +92,36 @@ TEST(Expectation, PerComponentMatchesAsAnAssignment) {
   EXPECT_EQ(
       compare_to_expectation(report, json::parse(R"({"per_component": [{"genus": 1}]})")).size(),
       1U);
+}
+
+// read_expectation: inline text wins over the file; each failure names its source.
+TEST(ReadExpectation, InlineFileOrNothing) {
+  EXPECT_FALSE(read_expectation("", "").has_value());
+  EXPECT_EQ(read_expectation(R"({"genus": 1})", "ignored.json"), json::parse(R"({"genus": 1})"));
+  const testing::ScratchFolder folder("expectation");
+  const std::string file = (folder / "expect.json").string();
+  testing::write_bytes(file, R"({"boundary_loops": 2})");
+  EXPECT_EQ(read_expectation("", file), json::parse(R"({"boundary_loops": 2})"));
+}
+
+TEST(ReadExpectation, ErrorsNameTheSource) {
+  const auto message_of = [](const std::string& text, const std::string& path) {
+    try {
+      (void)read_expectation(text, path);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message_of("[1, 2]", "").rfind("--expect: the expectation is not a JSON object", 0),
+            0u);
+  EXPECT_EQ(message_of("{genus", "").rfind("--expect: not valid JSON", 0), 0u);
+  const testing::ScratchFolder folder("expectation-errors");
+  const std::string missing = (folder / "missing.json").string();
+  EXPECT_EQ(message_of("", missing), missing + ": cannot open the expectation file");
+  const std::string bad = (folder / "bad.json").string();
+  testing::write_bytes(bad, "3");
+  EXPECT_EQ(message_of("", bad), bad + ": the expectation is not a JSON object");
 }
 
 }  // namespace

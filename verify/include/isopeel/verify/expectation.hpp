@@ -2,6 +2,7 @@
 /// \file expectation.hpp
 /// Comparing a JSON report (topology, or any report with extra keys) with an expectation.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,8 +30,16 @@ struct Mismatch {
 [[nodiscard]] std::vector<Mismatch> compare_to_expectation(const nlohmann::json& report,
                                                            const nlohmann::json& expected);
 
+/// The expectation a command was given: `inline_json` (the text of `--expect`) when not empty,
+/// else the contents of the file `path` (`--expect-file`) when not empty, else nullopt.
+/// \throws InputError naming the source ("--expect" or the file) if the file cannot be read,
+/// the text is not JSON, or it is not a JSON object. Complexity: linear in the text.
+[[nodiscard]] std::optional<nlohmann::json> read_expectation(const std::string& inline_json,
+                                                             const std::string& path);
+
 /// The keys of the topology report (to_json(const TopologyReport&)), including the reader's
-/// "coincident_vertices" and "polygons_triangulated" that `isopeel verify --json` adds.
+/// "coincident_vertices", "polygons_triangulated" and "collapsed_triangles" that
+/// `isopeel verify --json` adds (verify/polygon_mesh.hpp: TriangulatedMesh).
 [[nodiscard]] const std::vector<std::string>& topology_report_keys();
 
 }  // namespace isopeel::verify
