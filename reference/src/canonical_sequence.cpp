@@ -11,30 +11,12 @@
 #include <isopeel/reference/canonical_sequence.hpp>
 #include <isopeel/reference/dihedral_angle.hpp>
 #include <isopeel/reference/sequence_io.hpp>
+#include <isopeel/verify/vector3.hpp>
 
 namespace isopeel::reference {
 namespace {
 
-using Vec = std::array<double, 3>;
-
-Vec sub(const Point3& a, const Point3& b) {
-  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
-Vec cross(const Vec& a, const Vec& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double dot(const Vec& a, const Vec& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-double norm(const Vec& a) {
-  return std::sqrt(dot(a, a));
-}
-Vec scaled(const Vec& a, double k) {
-  return {a[0] * k, a[1] * k, a[2] * k};
-}
-Point3 along(const Point3& o, const Vec& u, double s) {
-  return {o[0] + s * u[0], o[1] + s * u[1], o[2] + s * u[2]};
-}
+using namespace verify::vector3;
 
 // Points bucketed in a uniform grid of cell `h`: the points within h of q are in the 27
 // cells around q's cell.
@@ -81,17 +63,18 @@ class PointGrid {
 // balls B(p, r) cut on the line o + s·u (u unit). Each round takes, among the balls that
 // contain the current end, the one reaching farthest; a finite union of closed intervals
 // makes this stop at the component's supremum.
-double covered_ray_end(const PointGrid& grid, const Point3& o, const Vec& u, double s, double r) {
+double covered_ray_end(const PointGrid& grid, const Point3& o, const Point3& u, double s,
+                       double r) {
   const double r2 = r * r * (1.0 + 1e-12);  // a ball whose end is the current end is kept
   double end = s;
   for (int round = 0; round < 100000; ++round) {
-    const Point3 q = along(o, u, end);
+    const Point3 q = o + end * u;
     double best = end;
     grid.for_each_near(q, [&](const Point3& p) {
-      const Vec w = sub(p, o);
+      const Point3 w = p - o;
       const double sp = dot(w, u);
       const double d2 = dot(w, w) - sp * sp;
-      const Vec qp = sub(p, q);
+      const Point3 qp = p - q;
       if (dot(qp, qp) > r2 || d2 > r * r) return;
       best = std::max(best, sp + std::sqrt(r * r - d2));
     });
@@ -104,18 +87,18 @@ double covered_ray_end(const PointGrid& grid, const Point3& o, const Vec& u, dou
 }  // namespace
 
 Point3 circumcenter(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
-  const Vec bp = sub(b, a);
-  const Vec cp = sub(c, a);
-  const Vec dp = sub(d, a);
-  const Vec cd = cross(cp, dp);
-  const Vec db = cross(dp, bp);
-  const Vec bc = cross(bp, cp);
+  const Point3 bp = b - a;
+  const Point3 cp = c - a;
+  const Point3 dp = d - a;
+  const Point3 cd = cross(cp, dp);
+  const Point3 db = cross(dp, bp);
+  const Point3 bc = cross(bp, cp);
   const double denominator = 2.0 * dot(bp, cd);
-  Vec n{};
+  Point3 n{};
   for (std::size_t i = 0; i < 3; ++i) {
     n[i] = dot(bp, bp) * cd[i] + dot(cp, cp) * db[i] + dot(dp, dp) * bc[i];
   }
-  return along(a, n, 1.0 / denominator);
+  return a + (1.0 / denominator) * n;
 }
 
 CanonicalSequence canonical_sequence(const SimplicialComplex3& k,
@@ -140,16 +123,16 @@ CanonicalSequence canonical_sequence(const SimplicialComplex3& k,
     ct.circumcenter =
         circumcenter(positions[t[0]], positions[t[1]], positions[t[2]], positions[t[3]]);
     ct.foot = closest_point(ct.circumcenter);
-    const Vec offset = sub(ct.circumcenter, ct.foot.point);
+    const Point3 offset = ct.circumcenter - ct.foot.point;
     ct.s = norm(offset);
-    Vec u{};
+    Point3 u{};
     if (ct.s <= options.on_surface_tolerance * alpha) {
       ct.on_surface = true;
       u = ct.foot.normal;
       const double n = norm(u);
-      if (n > 0.0) u = scaled(u, 1.0 / n);
+      if (n > 0.0) u = (1.0 / n) * u;
     } else {
-      u = scaled(offset, 1.0 / ct.s);
+      u = (1.0 / ct.s) * offset;
     }
     ct.s_max = covered_ray_end(grid, ct.foot.point, u, ct.s, r);
     ct.t_leave = ct.s_max > 0.0 ? 1.0 - ct.s / ct.s_max : 0.0;
@@ -163,8 +146,8 @@ CanonicalSequence canonical_sequence(const SimplicialComplex3& k,
       for (std::size_t j = 0; j < 4; ++j) {
         if (j != i) f[m++] = positions[t[j]];
       }
-      Vec n = cross(sub(f[1], f[0]), sub(f[2], f[0]));
-      if (dot(n, sub(positions[t[i]], f[0])) > 0.0) n = scaled(n, -1.0);
+      Point3 n = cross(f[1] - f[0], f[2] - f[0]);
+      if (dot(n, positions[t[i]] - f[0]) > 0.0) n = -1.0 * n;
       const double length = norm(n);
       ct.face_scores[i] = length > 0.0 ? dot(n, u) / length : 0.0;
       positive += ct.face_scores[i] > 0.0 ? 1 : 0;

@@ -4,31 +4,20 @@
 #include <cmath>
 
 #include <isopeel/reference/flatness.hpp>
+#include <isopeel/verify/vector3.hpp>
 
 namespace isopeel::reference {
 namespace {
 
-using Vec = std::array<double, 3>;
-
-Vec sub(const Point3& a, const Point3& b) {
-  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
-
-Vec cross(const Vec& a, const Vec& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-
-double dot(const Vec& a, const Vec& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
+using namespace verify::vector3;
 
 // Whether p projects orthogonally into the interior of triangle abc (barycentric coordinates
 // of the projection all > 0, computed from signed areas against the triangle's normal).
 bool projects_inside(const Point3& p, const Point3& a, const Point3& b, const Point3& c) {
-  const Vec n = cross(sub(b, a), sub(c, a));
-  const double wa = dot(cross(sub(b, p), sub(c, p)), n);
-  const double wb = dot(cross(sub(c, p), sub(a, p)), n);
-  const double wc = dot(cross(sub(a, p), sub(b, p)), n);
+  const Point3 n = cross(b - a, c - a);
+  const double wa = dot(cross(b - p, c - p), n);
+  const double wb = dot(cross(c - p, a - p), n);
+  const double wc = dot(cross(a - p, b - p), n);
   return wa > 0.0 && wb > 0.0 && wc > 0.0;
 }
 
