@@ -10,6 +10,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "io/mesh_formats.hpp"
@@ -33,22 +34,32 @@ std::optional<Scalar> scalar_from_name(std::string_view name) {
   return std::nullopt;
 }
 
-std::size_t size_of(Scalar s) {
-  switch (s) {
+/// Calls f(T{}) with T the C++ type of `type`: the one switch over the PLY scalar types.
+template <typename F>
+auto visit_scalar(Scalar type, F&& f) {
+  switch (type) {
     case Scalar::Int8:
+      return f(std::int8_t{});
     case Scalar::UInt8:
-      return 1;
+      return f(std::uint8_t{});
     case Scalar::Int16:
+      return f(std::int16_t{});
     case Scalar::UInt16:
-      return 2;
+      return f(std::uint16_t{});
     case Scalar::Int32:
+      return f(std::int32_t{});
     case Scalar::UInt32:
+      return f(std::uint32_t{});
     case Scalar::Float32:
-      return 4;
+      return f(float{});
     case Scalar::Float64:
-      return 8;
+      break;
   }
-  return 8;
+  return f(double{});
+}
+
+std::size_t size_of(Scalar s) {
+  return visit_scalar(s, [](auto value) { return sizeof(value); });
 }
 
 bool is_integer(Scalar s) {
@@ -96,46 +107,20 @@ T load(const char* p, bool swap) {
 /// A binary scalar as double (float types) or exact integer (integer types, in a double:
 /// every 32-bit integer is exact).
 double load_scalar(Scalar type, const char* p, bool swap) {
-  switch (type) {
-    case Scalar::Int8:
-      return load<std::int8_t>(p, swap);
-    case Scalar::UInt8:
-      return load<std::uint8_t>(p, swap);
-    case Scalar::Int16:
-      return load<std::int16_t>(p, swap);
-    case Scalar::UInt16:
-      return load<std::uint16_t>(p, swap);
-    case Scalar::Int32:
-      return load<std::int32_t>(p, swap);
-    case Scalar::UInt32:
-      return load<std::uint32_t>(p, swap);
-    case Scalar::Float32:
-      return static_cast<double>(load<float>(p, swap));
-    case Scalar::Float64:
-      return load<double>(p, swap);
-  }
-  return 0.0;
+  return visit_scalar(
+      type, [&](auto value) { return static_cast<double>(load<decltype(value)>(p, swap)); });
 }
 
+/// A binary integer scalar; 0 for the float types (callers check is_integer first).
 std::int64_t load_integer(Scalar type, const char* p, bool swap) {
-  switch (type) {
-    case Scalar::Int8:
-      return load<std::int8_t>(p, swap);
-    case Scalar::UInt8:
-      return load<std::uint8_t>(p, swap);
-    case Scalar::Int16:
-      return load<std::int16_t>(p, swap);
-    case Scalar::UInt16:
-      return load<std::uint16_t>(p, swap);
-    case Scalar::Int32:
-      return load<std::int32_t>(p, swap);
-    case Scalar::UInt32:
-      return load<std::uint32_t>(p, swap);
-    case Scalar::Float32:
-    case Scalar::Float64:
-      break;
-  }
-  return 0;
+  return visit_scalar(type, [&](auto value) -> std::int64_t {
+    using T = decltype(value);
+    if constexpr (std::is_integral_v<T>) {
+      return load<T>(p, swap);
+    } else {
+      return 0;
+    }
+  });
 }
 
 struct Header {
