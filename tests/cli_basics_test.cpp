@@ -32,3 +32,18 @@ TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(r.exit_status, 2);
   EXPECT_FALSE(r.err.empty());
 }
+
+// The brief: bad options get a one-line error naming the problem; usage errors are no
+// exception. The line names the subcommand the user typed, so the hint is the right --help.
+TEST(Cli, UsageErrorIsOneLineNamingTheSubcommand) {
+  for (const char* sub : ISOPEEL_SUBCOMMANDS) {
+    const auto r = run_command(isopeel_executable() + " " + sub + " --no-such-option");
+    EXPECT_EQ(r.exit_status, 2) << sub;
+    EXPECT_TRUE(r.out.empty()) << sub << ": " << r.out;
+    ASSERT_FALSE(r.err.empty()) << sub;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << sub << ": " << r.err;
+    const std::string prefix = std::string("isopeel ") + sub + ": ";
+    EXPECT_EQ(r.err.rfind(prefix, 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(std::string("'isopeel ") + sub + " --help'"), std::string::npos) << r.err;
+  }
+}

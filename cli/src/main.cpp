@@ -3,6 +3,7 @@
 
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include <isopeel/verify/errors.hpp>
 
@@ -12,6 +13,22 @@
 #ifndef ISOPEEL_VERSION
 #error "ISOPEEL_VERSION must be defined by the build"
 #endif
+
+namespace {
+
+/// "isopeel" followed by the subcommands the command line selected, e.g. "isopeel sequence
+/// compat": the name a usage error is reported under.
+std::string command_path(const CLI::App& app) {
+  std::string path = "isopeel";
+  const CLI::App* current = &app;
+  while (!current->get_subcommands().empty()) {
+    current = current->get_subcommands().front();
+    path += " " + current->get_name();
+  }
+  return path;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace isopeel::cli;
@@ -40,7 +57,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    // One line, like every other error (CLI11's own handler adds a second "Run with --help").
+    const std::string path = command_path(app);
+    std::cerr << path << ": " << e.what() << " (see '" << path << " --help')\n";
     return kExitBadInput;
   } catch (const isopeel::InputError& e) {
     std::cerr << "isopeel: " << e.what() << '\n';
