@@ -5,11 +5,13 @@
 /// come from the surfaces' constructions (Möbius band: one half-twisted strip, χ = 0, one
 /// boundary loop, non-orientable; disk: χ = 1, one boundary loop, orientable).
 
+#include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -184,12 +186,20 @@ TEST(AuditExternal, TimeoutKillsTheWholeProcessGroup) {
   std::ifstream in(pid_file);
   long pid = 0;
   ASSERT_TRUE(in >> pid);
-  // Dead (ESRCH) or a zombie waiting for its new parent to reap it; never still sleeping.
-  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
-  std::string ignored, name, state;
-  if (stat >> ignored >> name >> state) {
-    EXPECT_EQ(state, "Z") << "sleep " << pid << " survived";
+  // SIGKILL is delivered asynchronously: right after the kill the process may still show as
+  // running ("R") until it is scheduled to die. So wait up to 5 s (the unkilled sleep would
+  // live 60 s) for it to be gone (ESRCH) or a zombie waiting for its new parent to reap it.
+  const auto state_of = [&] {
+    std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+    std::string ignored, name, state;
+    return (stat >> ignored >> name >> state) ? state : std::string("gone");
+  };
+  std::string state = state_of();
+  for (int i = 0; i < 100 && state != "gone" && state != "Z"; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    state = state_of();
   }
+  EXPECT_TRUE(state == "gone" || state == "Z") << "sleep " << pid << " survived: " << state;
 }
 
 // A report folder whose name is a shell command must stay a file name: no shell runs.
