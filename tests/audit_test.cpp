@@ -56,7 +56,7 @@ std::string fake(const std::string& name, const std::string& extra = "") {
 
 /// A fresh folder for one test.
 fs::path fresh_folder(const std::string& name) {
-  const auto folder =
+  auto folder =
       fs::temp_directory_path() / ("isopeel-audit-test-" + std::to_string(::getpid()) + "-" + name);
   fs::remove_all(folder);
   fs::create_directories(folder);

@@ -28,9 +28,8 @@ std::string command_path(const CLI::App& app) {
   return path;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+/// The whole command line: parse, dispatch to the subcommand, map errors to exit codes.
+int run(int argc, char** argv) {
   using namespace isopeel::cli;
   CLI::App app{
       "isopeel — PEEL surface reconstruction (Dey, Li, Ramos, Wenger, SGP 2009) and topology "
@@ -69,4 +68,16 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
   return context.exit_status;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (...) {
+    // Only reachable when reporting an error itself throws (std::bad_alloc building the
+    // message): nothing can be printed reliably then.
+    return isopeel::cli::kExitBadInput;
+  }
 }

@@ -56,7 +56,7 @@ inline TriangleComplex grid_uncompacted(int m, int n, Glue glue_j, Glue glue_i,
     return static_cast<VertexId>(i * (n + 1) + j);
   };
   TriangleComplex k;
-  k.vertex_count = static_cast<std::size_t>((m + 1) * (n + 1));
+  k.vertex_count = (static_cast<std::size_t>(m) + 1) * (static_cast<std::size_t>(n) + 1);
   for (int i = 0; i < m; ++i) {
     for (int j = 0; j < n; ++j) {
       if (holes.count({i, j}) != 0) continue;
@@ -85,7 +85,7 @@ inline TriangleComplex band(int m, int n, int half_twists) {
   for (int t = 0; t < half_twists; ++t) flip[static_cast<std::size_t>(t * n / half_twists)] = true;
   auto id = [&](int j, int i) { return static_cast<VertexId>((j % n) * (m + 1) + i); };
   TriangleComplex k;
-  k.vertex_count = static_cast<std::size_t>((m + 1) * n);
+  k.vertex_count = (static_cast<std::size_t>(m) + 1) * static_cast<std::size_t>(n);
   for (int j = 0; j < n; ++j) {
     auto sigma = [&](int i) { return flip[static_cast<std::size_t>(j)] ? m - i : i; };
     for (int i = 0; i < m; ++i) {
@@ -137,7 +137,7 @@ inline TriangleComplex genus_two(int n, const std::set<std::pair<int, int>>& hol
 /// V = n + 2, E = 3n, F = 2n, χ = 2.
 inline TriangleComplex suspension_sphere(int n) {
   TriangleComplex k;
-  k.vertex_count = static_cast<std::size_t>(n + 2);
+  k.vertex_count = static_cast<std::size_t>(n) + 2;
   const auto north = static_cast<VertexId>(n), south = static_cast<VertexId>(n + 1);
   for (int i = 0; i < n; ++i) {
     const auto a = static_cast<VertexId>(i), b = static_cast<VertexId>((i + 1) % n);
