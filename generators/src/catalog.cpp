@@ -127,27 +127,28 @@ std::unique_ptr<Surface> chart(ChartDefinition d) {
 constexpr double kBig = 1e6;
 
 std::unique_ptr<Surface> make_disk(SpecParameters& p) {
-  const double R = p.real("radius", 1.0, 1e-6, kBig);
+  const double radius = p.real("radius", 1.0, 1e-6, kBig);
   ChartDefinition d;
   d.name = p.finish("disk");
   d.truth = connected_surface_truth(true, 0, 1);
-  d.domain = {0.0, 2.0 * pi, 0.0, R, USides::Periodic, false, true, false};
+  d.domain = {0.0, 2.0 * pi, 0.0, radius, USides::Periodic, false, true, false};
   d.evaluate = [](double t, double r) { return Point3{r * std::cos(t), r * std::sin(t), 0.0}; };
-  d.proven_reach_bound = R / 2.0;
+  d.proven_reach_bound = radius / 2.0;
   return chart(std::move(d));
 }
 
 std::unique_ptr<Surface> make_cap(SpecParameters& p) {
-  const double R = p.real("radius", 1.0, 1e-6, kBig);
+  const double radius = p.real("radius", 1.0, 1e-6, kBig);
   const double a = p.real("angle", 1.2, 0.05, pi / 2.0);
   ChartDefinition d;
   d.name = p.finish("cap");
   d.truth = connected_surface_truth(true, 0, 1);
   d.domain = {0.0, 2.0 * pi, 0.0, a, USides::Periodic, false, true, false};
-  d.evaluate = [R](double t, double f) {
-    return Point3{R * std::sin(f) * std::cos(t), R * std::sin(f) * std::sin(t), R * std::cos(f)};
+  d.evaluate = [radius](double t, double f) {
+    return Point3{radius * std::sin(f) * std::cos(t), radius * std::sin(f) * std::sin(t),
+                  radius * std::cos(f)};
   };
-  d.proven_reach_bound = R * std::sin(a) / 2.0;
+  d.proven_reach_bound = radius * std::sin(a) / 2.0;
   return chart(std::move(d));
 }
 
@@ -166,13 +167,13 @@ std::unique_ptr<Surface> make_annulus(SpecParameters& p) {
 
 std::unique_ptr<Surface> make_cylinder(SpecParameters& p) {
   const double r = p.real("radius", 1.0, 1e-6, kBig);
-  const double H = p.real("height", 2.0, 1e-6, kBig);
+  const double height = p.real("height", 2.0, 1e-6, kBig);
   ChartDefinition d;
   d.name = p.finish("cylinder");
   d.truth = connected_surface_truth(true, 0, 2);
-  d.domain = {0.0, 2.0 * pi, -H / 2.0, H / 2.0, USides::Periodic, false, false, false};
+  d.domain = {0.0, 2.0 * pi, -height / 2.0, height / 2.0, USides::Periodic, false, false, false};
   d.evaluate = [r](double t, double z) { return Point3{r * std::cos(t), r * std::sin(t), z}; };
-  d.proven_reach_bound = std::min(r / 2.0, H / 4.0);
+  d.proven_reach_bound = std::min(r / 2.0, height / 4.0);
   return chart(std::move(d));
 }
 
@@ -185,9 +186,9 @@ std::string knot_name(long k) {
 
 std::unique_ptr<Surface> band(SpecParameters& p, std::optional<long> fixed_twists) {
   const long k = fixed_twists ? *fixed_twists : p.integer("twists", 1, -99, 99);
-  const double R = p.real("radius", 1.0, 1e-6, kBig);
+  const double radius = p.real("radius", 1.0, 1e-6, kBig);
   const double w = p.real("width", 0.3, 1e-6, kBig);
-  if (!(w < R)) p.fail("width (half-width of the band) must be smaller than radius");
+  if (!(w < radius)) p.fail("width (half-width of the band) must be smaller than radius");
   ChartDefinition d;
   if (fixed_twists) {
     d.name = p.finish("moebius");
@@ -203,61 +204,62 @@ std::unique_ptr<Surface> band(SpecParameters& p, std::optional<long> fixed_twist
   }
   d.domain = {0.0, 2.0 * pi, -w, w, odd ? USides::Twisted : USides::Periodic, false, false, false};
   const double half = static_cast<double>(k) / 2.0;
-  d.evaluate = [R, half](double t, double s) {
-    const double radial = R + s * std::cos(half * t);
+  d.evaluate = [radius, half](double t, double s) {
+    const double radial = radius + s * std::cos(half * t);
     return Point3{radial * std::cos(t), radial * std::sin(t), s * std::sin(half * t)};
   };
   return chart(std::move(d));
 }
 
-std::unique_ptr<Surface> make_sphere_chart(double R, const std::string& name) {
+std::unique_ptr<Surface> make_sphere_chart(double radius, const std::string& name) {
   ChartDefinition d;
   d.name = name;
   d.truth = connected_surface_truth(true, 0, 0);
   d.domain = {0.0, 2.0 * pi, 0.0, pi, USides::Periodic, false, true, true};
-  d.evaluate = [R](double t, double f) {
-    return Point3{R * std::sin(f) * std::cos(t), R * std::sin(f) * std::sin(t), R * std::cos(f)};
+  d.evaluate = [radius](double t, double f) {
+    return Point3{radius * std::sin(f) * std::cos(t), radius * std::sin(f) * std::sin(t),
+                  radius * std::cos(f)};
   };
-  d.proven_reach_bound = R;
+  d.proven_reach_bound = radius;
   return chart(std::move(d));
 }
 
-std::unique_ptr<Surface> make_torus_chart(double R, double r, const std::string& name) {
+std::unique_ptr<Surface> make_torus_chart(double major, double r, const std::string& name) {
   ChartDefinition d;
   d.name = name;
   d.truth = connected_surface_truth(true, 1, 0);
   d.domain = {0.0, 2.0 * pi, 0.0, 2.0 * pi, USides::Periodic, true, false, false};
-  d.evaluate = [R, r](double u, double v) {
-    const double radial = R + r * std::cos(v);
+  d.evaluate = [major, r](double u, double v) {
+    const double radial = major + r * std::cos(v);
     return Point3{radial * std::cos(u), radial * std::sin(u), r * std::sin(v)};
   };
-  d.proven_reach_bound = std::min(r, R - r);
+  d.proven_reach_bound = std::min(r, major - r);
   return chart(std::move(d));
 }
 
 std::unique_ptr<Surface> make_sphere(SpecParameters& p) {
-  const double R = p.real("radius", 1.0, 1e-6, kBig);
-  return make_sphere_chart(R, p.finish("sphere"));
+  const double radius = p.real("radius", 1.0, 1e-6, kBig);
+  return make_sphere_chart(radius, p.finish("sphere"));
 }
 
 std::unique_ptr<Surface> make_torus(SpecParameters& p) {
-  const double R = p.real("major", 1.0, 1e-6, kBig);
+  const double major = p.real("major", 1.0, 1e-6, kBig);
   const double r = p.real("minor", 0.4, 1e-6, kBig);
-  if (!(r < R)) p.fail("minor must be smaller than major");
-  return make_torus_chart(R, r, p.finish("torus"));
+  if (!(r < major)) p.fail("minor must be smaller than major");
+  return make_torus_chart(major, r, p.finish("torus"));
 }
 
 std::unique_ptr<Surface> make_heightfield(SpecParameters& p) {
-  const double A = p.real("amplitude", 0.2, 0.0, kBig);
+  const double amplitude = p.real("amplitude", 0.2, 0.0, kBig);
   const double w = p.real("frequency", 2.0, 0.0, kBig);
-  const double R = p.real("radius", 1.0, 1e-6, kBig);
+  const double radius = p.real("radius", 1.0, 1e-6, kBig);
   ChartDefinition d;
   d.name = p.finish("heightfield");
   d.truth = connected_surface_truth(true, 0, 1);
-  d.domain = {0.0, 2.0 * pi, 0.0, R, USides::Periodic, false, true, false};
-  d.evaluate = [A, w](double t, double r) {
+  d.domain = {0.0, 2.0 * pi, 0.0, radius, USides::Periodic, false, true, false};
+  d.evaluate = [amplitude, w](double t, double r) {
     const double x = r * std::cos(t), y = r * std::sin(t);
-    return Point3{x, y, A * std::cos(w * x) * std::cos(w * y)};
+    return Point3{x, y, amplitude * std::cos(w * x) * std::cos(w * y)};
   };
   return chart(std::move(d));
 }
@@ -288,7 +290,7 @@ std::vector<Point3> hole_directions(long holes) {
 
 std::unique_ptr<Surface> make_sphere_holes(SpecParameters& p) {
   const long h = p.integer("holes", 3, 1, 64);
-  const double R = p.real("radius", 1.0, 1e-6, kBig);
+  const double radius = p.real("radius", 1.0, 1e-6, kBig);
   const auto dirs = hole_directions(h);
   double delta = pi;  // smallest angle between two hole centres
   for (std::size_t i = 0; i < dirs.size(); ++i) {
@@ -304,47 +306,49 @@ std::unique_ptr<Surface> make_sphere_holes(SpecParameters& p) {
   TrimmedDefinition d;
   d.name = p.finish("sphere-holes");
   d.truth = connected_surface_truth(true, 0, h);
-  d.base = make_sphere_chart(R, "sphere:radius=" + format_number(R));
-  for (const auto& v : dirs) d.holes.push_back({R * v, 2.0 * R * std::sin(a / 2.0)});
-  d.exact_area = 4.0 * pi * R * R - static_cast<double>(h) * 2.0 * pi * R * R * (1.0 - std::cos(a));
-  d.proven_reach_bound = R / 2.0 * std::min(std::sin(a), std::sin((delta - 2.0 * a) / 2.0));
+  d.base = make_sphere_chart(radius, "sphere:radius=" + format_number(radius));
+  for (const auto& v : dirs) d.holes.push_back({radius * v, 2.0 * radius * std::sin(a / 2.0)});
+  d.exact_area = 4.0 * pi * radius * radius -
+                 static_cast<double>(h) * 2.0 * pi * radius * radius * (1.0 - std::cos(a));
+  d.proven_reach_bound = radius / 2.0 * std::min(std::sin(a), std::sin((delta - 2.0 * a) / 2.0));
   return std::make_unique<TrimmedSurface>(std::move(d));
 }
 
-std::unique_ptr<Surface> torus_holes(long h, double R, double r, double hole_radius,
+std::unique_ptr<Surface> torus_holes(long h, double major, double r, double hole_radius,
                                      std::string name) {
   TrimmedDefinition d;
   d.name = std::move(name);
   d.truth = connected_surface_truth(true, 1, h);
-  d.base = make_torus_chart(R, r, "torus:major=" + format_number(R) + ",minor=" + format_number(r));
+  d.base = make_torus_chart(major, r,
+                            "torus:major=" + format_number(major) + ",minor=" + format_number(r));
   for (long j = 0; j < h; ++j) {
     const double u = 2.0 * pi * static_cast<double>(j) / static_cast<double>(h) + 0.1;
-    d.holes.push_back({{(R + r) * std::cos(u), (R + r) * std::sin(u), 0.0}, hole_radius});
+    d.holes.push_back({{(major + r) * std::cos(u), (major + r) * std::sin(u), 0.0}, hole_radius});
   }
   return std::make_unique<TrimmedSurface>(std::move(d));
 }
 
 std::unique_ptr<Surface> make_torus_holes(SpecParameters& p) {
   const long h = p.integer("holes", 2, 1, 16);
-  const double R = p.real("major", 1.0, 1e-6, kBig);
+  const double major = p.real("major", 1.0, 1e-6, kBig);
   const double r = p.real("minor", 0.4, 1e-6, kBig);
-  if (!(r < R)) p.fail("minor must be smaller than major");
-  // Centres on the outer equator, chord spacing 2(R + r) sin(π/h): radius below a third of it,
+  if (!(r < major)) p.fail("minor must be smaller than major");
+  // Centres on the outer equator, chord spacing 2(major + r) sin(π/h): radius below a third of it,
   // and below the tube radius so that each ball cuts one disk.
-  const double spacing = h == 1 ? 2.0 * (R + r) : 2.0 * (R + r) * std::sin(pi / double(h));
+  const double spacing = h == 1 ? 2.0 * (major + r) : 2.0 * (major + r) * std::sin(pi / double(h));
   const double fallback = std::min({0.6 * r, spacing / 3.0});
   const double hole = p.real("hole_radius", fallback, 1e-6, kBig);
   if (!(hole < r && 2.0 * hole < spacing)) {
     p.fail("hole_radius must be below minor and below half the spacing of the holes");
   }
-  return torus_holes(h, R, r, hole, p.finish("torus-holes"));
+  return torus_holes(h, major, r, hole, p.finish("torus-holes"));
 }
 
 /// The genus-g implicit surface: a smooth union (log-sum-exp, smoothing k) of g tori of radii
 /// (1, 0.35) centred on the x-axis at spacing 2.3, so that consecutive tubes overlap in one
 /// region (core circles 0.3 apart, less than twice the tube radius).
 std::unique_ptr<ImplicitSurface> genus_surface(long g, const std::string& name) {
-  constexpr double R = 1.0, r = 0.35, spacing = 2.3, k = 0.1;
+  constexpr double kMajor = 1.0, kMinor = 0.35, kSpacing = 2.3, kSmoothing = 0.1;
   ImplicitDefinition d;
   d.name = name;
   d.truth = connected_surface_truth(true, g, 0);
@@ -352,19 +356,19 @@ std::unique_ptr<ImplicitSurface> genus_surface(long g, const std::string& name) 
     double m = std::numeric_limits<double>::infinity();
     std::vector<double> t(static_cast<std::size_t>(g));
     for (long i = 0; i < g; ++i) {
-      const double dx = x[0] - spacing * static_cast<double>(i);
-      const double q = std::sqrt(dx * dx + x[1] * x[1]) - R;
-      t[static_cast<std::size_t>(i)] = q * q + x[2] * x[2] - r * r;
+      const double dx = x[0] - kSpacing * static_cast<double>(i);
+      const double q = std::sqrt(dx * dx + x[1] * x[1]) - kMajor;
+      t[static_cast<std::size_t>(i)] = q * q + x[2] * x[2] - kMinor * kMinor;
       m = std::min(m, t[static_cast<std::size_t>(i)]);
     }
     double sum = 0.0;
-    for (const double ti : t) sum += std::exp(-(ti - m) / k);
-    return m - k * std::log(sum);
+    for (const double ti : t) sum += std::exp(-(ti - m) / kSmoothing);
+    return m - kSmoothing * std::log(sum);
   };
   const double margin = 0.3;
-  d.box = {
-      Point3{-R - r - margin, -R - r - margin, -r - margin},
-      Point3{spacing * static_cast<double>(g - 1) + R + r + margin, R + r + margin, r + margin}};
+  d.box = {Point3{-kMajor - kMinor - margin, -kMajor - kMinor - margin, -kMinor - margin},
+           Point3{kSpacing * static_cast<double>(g - 1) + kMajor + kMinor + margin,
+                  kMajor + kMinor + margin, kMinor + margin}};
   d.sampling_resolution = static_cast<std::size_t>(24 * g + 16);
   return std::make_unique<ImplicitSurface>(std::move(d));
 }
