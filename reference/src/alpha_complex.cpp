@@ -12,13 +12,17 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Delaunay_triangulation_cell_base_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_data_structure_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
+#include <CGAL/spatial_sort.h>
+#include <boost/property_map/property_map.hpp>
 
 #include <isopeel/reference/alpha_complex.hpp>
 #include <isopeel/verify/errors.hpp>
@@ -26,7 +30,7 @@
 namespace isopeel::reference {
 namespace {
 
-/// Largest |coordinate| accepted (see prepare()).
+/// Largest |coordinate| accepted (see validate()).
 constexpr double kLargestCoordinate = 1e150;
 
 /// A double as the shortest text that reads back to it ("1e-200", "0.5").
@@ -59,19 +63,9 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-std::uint64_t edge_code(VertexId a, VertexId b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(a) << 32) | b;
-}
-
-// Everything that does not depend on the triangulation type.
-struct Prepared {
-  std::vector<std::pair<CgalPoint, VertexId>> unique;  // first occurrence of each point
-  std::vector<VertexId> vertex_ids;                    // their indices, sorted
-  std::size_t duplicates = 0;
-};
-
-Prepared prepare(const std::vector<Point3>& points, const std::string& source) {
+/// Throws InputError unless P has ≥ 4 points, fits 32-bit ids and has finite coordinates of
+/// magnitude ≤ kLargestCoordinate.
+void validate(const std::vector<Point3>& points, const std::string& source) {
   if (points.size() < 4) {
     throw InputError(source + ": " + std::to_string(points.size()) +
                      " points; the α-complex needs at least 4");
@@ -94,105 +88,248 @@ Prepared prepare(const std::vector<Point3>& points, const std::string& source) {
       }
     }
   }
-  std::vector<VertexId> order(points.size());
-  std::iota(order.begin(), order.end(), VertexId{0});
-  // Stable: among equal points the smallest index comes first and is kept.
-  std::stable_sort(order.begin(), order.end(),
-                   [&](VertexId a, VertexId b) { return points[a] < points[b]; });
-  Prepared out;
-  out.unique.reserve(points.size());
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    if (k > 0 && points[order[k]] == points[order[k - 1]]) {
-      ++out.duplicates;
-      continue;
-    }
-    const Point3& p = points[order[k]];
-    out.unique.emplace_back(CgalPoint(p[0], p[1], p[2]), order[k]);
-    out.vertex_ids.push_back(order[k]);
-  }
-  if (out.unique.size() < 4) {
-    throw InputError(source + ": only " + std::to_string(out.unique.size()) +
-                     " distinct points; the α-complex needs at least 4 not coplanar");
-  }
-  std::sort(out.vertex_ids.begin(), out.vertex_ids.end());
-  return out;
 }
 
+// Certified plain-double filters in front of CGAL's exact predicates. Each returns a
+// decision only when the rounding-error bound of its double evaluation proves it; otherwise
+// the caller asks the exact predicate, so the classification is exactly CGAL's.
+// u = 2^-53 is the unit roundoff; all evaluations are in round-to-nearest.
+
+/// Relative margin of the squared-length filter: far above its error bound (γ_5 ≈ 5.6e-16
+/// relative plus 3·2^-1075 absolute, see squared_length) and far below the spread of
+/// Delaunay edge lengths.
+constexpr double kLengthMargin = 1e-12;
+/// Relative error bound of the dot product in strictly_in_diametral_ball, from γ_5 ≤ 5.6e-16
+/// (two rounded differences, one product, two additions) with a safety factor.
+constexpr double kDotMargin = 1e-14;
+/// Below this magnitude the dot product's absolute underflow error is not negligible.
+constexpr double kDotFloor = 1e-290;
+
+/// ‖q − p‖² in double. Every term is ≥ 0, so the computed value d̃ satisfies
+/// |d̃ − ‖q − p‖²| ≤ γ_5 ‖q − p‖² + 3·2^-1075 (subnormal squares; subnormal differences and
+/// sums are exact).
+double squared_length(const CgalPoint& p, const CgalPoint& q) {
+  const double x = q.x() - p.x();
+  const double y = q.y() - p.y();
+  const double z = q.z() - p.z();
+  return x * x + y * y + z * z;
+}
+
+/// Where a computed ‖pq‖² stands against 4α² (the edge's half-length² against α²), as far
+/// as double arithmetic proves it. `high`/`low` are 4α²(1 ± kLengthMargin) rounded: with α²
+/// normal, the margin 4α²·1e-12 ≥ 8e-320 exceeds the absolute error 3·2^-1075, so
+/// d̃ > high ⇒ ‖pq‖² > 4α² and d̃ < low ⇒ ‖pq‖² < 4α² (if 4α² overflows to inf, low = inf
+/// is still right: every finite ‖pq‖² is below the real 4α²).
+struct LengthFilter {
+  double high;
+  double low;
+  [[nodiscard]] bool longer(double d2) const { return d2 > high; }
+  [[nodiscard]] bool shorter(double d2) const { return d2 < low; }
+};
+
+/// CGAL::side_of_bounded_sphere_3(p, q, t) == ON_BOUNDED_SIDE (t strictly inside the sphere
+/// of diameter pq), i.e. (t − p)·(q − t) > 0: decided in double when |dot| exceeds its error
+/// bound kDotMargin·Σ|terms| and the terms are far from underflow, else exactly.
+template <class Side>
+bool strictly_in_diametral_ball(const Side& side, const CgalPoint& p, const CgalPoint& q,
+                                const CgalPoint& t) {
+  const double ax = t.x() - p.x(), bx = q.x() - t.x();
+  const double ay = t.y() - p.y(), by = q.y() - t.y();
+  const double az = t.z() - p.z(), bz = q.z() - t.z();
+  const double dot = ax * bx + ay * by + az * bz;
+  const double magnitude = std::fabs(ax * bx) + std::fabs(ay * by) + std::fabs(az * bz);
+  if (magnitude > kDotFloor) {
+    const double bound = kDotMargin * magnitude;
+    if (dot > bound) return true;
+    if (dot < -bound) return false;
+  }
+  return side(p, q, t) == CGAL::ON_BOUNDED_SIDE;
+}
+
+/// Error bound of the double evaluation in strictly_in_diametral_sphere, relative to m⁶ with
+/// m the largest |translated coordinate|: the expression has at most 11 rounded operations
+/// on any path from a coordinate to the result (γ_11 ≤ 1.3e-15), and its absolute-value
+/// evaluation is at most 108 m⁶ (|n|² ≤ 12 m⁴, |N_i| ≤ 24 m⁵); 2e-13 > 108 γ_11 leaves
+/// room for the rounding of m⁶ itself.
+constexpr double kSphereMargin = 2e-13;
+/// Range of m in which nothing overflows and underflow errors stay far below the bound.
+constexpr double kSphereSmallest = 1e-30;
+constexpr double kSphereLargest = 1e30;
+
+/// CGAL::side_of_bounded_sphere_3(p, q, r, t) == ON_BOUNDED_SIDE: t strictly inside the
+/// smallest sphere through p, q, r. With r as origin, a = p, b = q, w = t, n = a × b and the
+/// circumcentre N / (2|n|²), N = |a|²(b × n) + |b|²(n × a), that is w·N − |n|²|w|² > 0.
+/// Decided in double when that value exceeds kSphereMargin·m⁶, else exactly.
+template <class Side>
+bool strictly_in_diametral_sphere(const Side& side, const CgalPoint& p, const CgalPoint& q,
+                                  const CgalPoint& r, const CgalPoint& t) {
+  const double ax = p.x() - r.x(), ay = p.y() - r.y(), az = p.z() - r.z();
+  const double bx = q.x() - r.x(), by = q.y() - r.y(), bz = q.z() - r.z();
+  const double wx = t.x() - r.x(), wy = t.y() - r.y(), wz = t.z() - r.z();
+  const double m =
+      std::max({std::fabs(ax), std::fabs(ay), std::fabs(az), std::fabs(bx), std::fabs(by),
+                std::fabs(bz), std::fabs(wx), std::fabs(wy), std::fabs(wz)});
+  if (m > kSphereSmallest && m < kSphereLargest) {
+    const double nx = ay * bz - az * by, ny = az * bx - ax * bz, nz = ax * by - ay * bx;
+    const double a2 = ax * ax + ay * ay + az * az;
+    const double b2 = bx * bx + by * by + bz * bz;
+    const double big_nx = a2 * (by * nz - bz * ny) + b2 * (ny * az - nz * ay);
+    const double big_ny = a2 * (bz * nx - bx * nz) + b2 * (nz * ax - nx * az);
+    const double big_nz = a2 * (bx * ny - by * nx) + b2 * (nx * ay - ny * ax);
+    const double value = (wx * big_nx + wy * big_ny + wz * big_nz) -
+                         (nx * nx + ny * ny + nz * nz) * (wx * wx + wy * wy + wz * wz);
+    const double m2 = m * m;
+    const double bound = kSphereMargin * (m2 * m2 * m2);
+    if (value > bound) return true;
+    if (value < -bound) return false;
+  }
+  return side(p, q, r, t) == CGAL::ON_BOUNDED_SIDE;
+}
+
+/// The two vertex indices of a cell other than i and j.
+std::pair<int, int> other_two(int i, int j) {
+  int k = 0;
+  while (k == i || k == j) ++k;
+  return {k, 6 - i - j - k};
+}
+
+/// Bit of the pair {i, j} in a 16-bit pair mask (both orders set, so either looks it up).
+unsigned pair_bit(int i, int j) {
+  return (1u << (4 * i + j)) | (1u << (4 * j + i));
+}
+
+/// The pairs of vertices of c whose distance² is proved > 4α², as a pair mask.
+template <class CellHandle>
+unsigned long_edges(const CellHandle& c, const LengthFilter& filter) {
+  unsigned mask = 0;
+  for (int i = 0; i < 4; ++i) {
+    for (int j = i + 1; j < 4; ++j) {
+      if (filter.longer(squared_length(c->vertex(i)->point(), c->vertex(j)->point()))) {
+        mask |= pair_bit(i, j);
+      }
+    }
+  }
+  return mask;
+}
+
+/// Pair mask of the three edges of facet i (the one without vertex i).
+unsigned facet_pairs(int i) {
+  const int d = (i + 1) % 4;
+  const auto [a, b] = other_two(i, d);
+  return pair_bit(a, b) | pair_bit(a, d) | pair_bit(b, d);
+}
+
+// Cell info: bit 0 = the cell is in C_α; bit 1 + i = its facet i is in C_α.
+//
+// The passes touch a neighbouring cell only when needed: comparing handles (addresses) needs
+// no access to the cell, and each facet and edge is decided from the incident cell with the
+// smallest handle (infinite cells included), so most cells are dismissed by comparing the
+// handles they store.
 template <class Dt>
 void classify(const Dt& dt, double alpha_squared, SimplexLists& lists) {
   const auto& traits = dt.geom_traits();
   const auto radius = traits.compare_squared_radius_3_object();
   const auto side = traits.side_of_bounded_sphere_3_object();
-  const auto in_ball = [&](const CgalPoint& p, const CgalPoint& q, const CgalPoint& r,
-                           const CgalPoint& s) {
-    return side(p, q, r, s) == CGAL::ON_BOUNDED_SIDE;
-  };
+  const auto infinite = dt.infinite_vertex();
   const auto info = [](const auto& cell, int i) { return cell->vertex(i)->info(); };
   const auto point = [](const auto& cell, int i) -> const CgalPoint& {
     return cell->vertex(i)->point();
   };
-
-  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) c->info() = 0;
-  // Cells.
-  for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
-    if (radius(point(c, 0), point(c, 1), point(c, 2), point(c, 3), alpha_squared) != CGAL::LARGER) {
-      c->info() = 1;
-      lists.tetrahedra.push_back({info(c, 0), info(c, 1), info(c, 2), info(c, 3)});
-    }
-  }
-  // Facets, each once: from its finite cell with the smaller handle.
-  for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
+  // Index of the infinite vertex in c, or -1.
+  const auto infinite_index = [&](const auto& c) {
     for (int i = 0; i < 4; ++i) {
+      if (c->vertex(i) == infinite) return i;
+    }
+    return -1;
+  };
+  const LengthFilter filter{4.0 * alpha_squared * (1.0 + kLengthMargin),
+                            4.0 * alpha_squared * (1.0 - kLengthMargin)};
+  // The edge {i, j} of cell c is short: half-length² ≤ α² (CGAL: compare != LARGER).
+  const auto short_edge = [&](const auto& c, int i, int j) {
+    const double d2 = squared_length(point(c, i), point(c, j));
+    if (filter.longer(d2)) return false;
+    return filter.shorter(d2) || radius(point(c, i), point(c, j), alpha_squared) != CGAL::LARGER;
+  };
+
+  // Cells. A chord of a sphere is at most its diameter: one edge longer than 2α proves the
+  // circumradius > α.
+  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
+    const bool in =
+        infinite_index(c) < 0 && long_edges(c, filter) == 0 &&
+        radius(point(c, 0), point(c, 1), point(c, 2), point(c, 3), alpha_squared) != CGAL::LARGER;
+    c->info() = in ? 1 : 0;
+    if (in) lists.tetrahedra.push_back({info(c, 0), info(c, 1), info(c, 2), info(c, 3)});
+  }
+  // Finite facets, each from the smaller of its two cells. A facet with an edge longer than
+  // 2α has smallest-circumsphere radius > α, and neither cell on it is in.
+  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
+    const int c_infinite = infinite_index(c);
+    const unsigned long_mask = c_infinite < 0 ? long_edges(c, filter) : 0;
+    for (int i = 0; i < 4; ++i) {
+      if (c_infinite >= 0 && c_infinite != i) continue;  // the facet has the infinite vertex
       const auto n = c->neighbor(i);
-      const bool n_finite = !dt.is_infinite(n);
-      if (n_finite && n < c) continue;
+      if (n < c) continue;
+      const bool c_in = (c->info() & 1) != 0;
       const int a = Dt::vertex_triple_index(i, 0);
       const int b = Dt::vertex_triple_index(i, 1);
       const int d = Dt::vertex_triple_index(i, 2);
-      bool in = (c->info() & 1) != 0 || (n_finite && (n->info() & 1) != 0);
-      if (!in && radius(point(c, a), point(c, b), point(c, d), alpha_squared) != CGAL::LARGER) {
-        const int m = n->index(c);
-        in = !in_ball(point(c, a), point(c, b), point(c, d), point(c, i)) &&
-             (!n_finite || !in_ball(point(c, a), point(c, b), point(c, d), point(n, m)));
+      // A cell's circumsphere passes through the facet's circle, so its radius is at least
+      // the facet's smallest-circumsphere radius: a facet with radius > α has neither cell
+      // in, and is out without looking at the neighbour.
+      if (!c_in && ((long_mask & facet_pairs(i)) != 0 ||
+                    radius(point(c, a), point(c, b), point(c, d), alpha_squared) == CGAL::LARGER)) {
+        continue;
       }
+      const int m = n->index(c);
+      const auto in_ball = [&](const auto& vertex) {
+        return vertex != infinite && strictly_in_diametral_sphere(side, point(c, a), point(c, b),
+                                                                  point(c, d), vertex->point());
+      };
+      const bool in =
+          c_in || (n->info() & 1) != 0 || (!in_ball(c->vertex(i)) && !in_ball(n->vertex(m)));
       if (in) {
         c->info() = static_cast<std::uint8_t>(c->info() | (2u << i));
-        n->info() = static_cast<std::uint8_t>(n->info() | (2u << n->index(c)));
+        n->info() = static_cast<std::uint8_t>(n->info() | (2u << m));
         lists.triangles.push_back({info(c, a), info(c, b), info(c, d)});
       }
     }
   }
-  // Edges not on an in-facet (the edges of in-facets come with the closure): short ones are
-  // candidates, rejected when some incident cell has a vertex strictly inside their
-  // diametral sphere (the union of the cells' other vertices is the edge's link).
-  std::vector<std::uint64_t> candidates;
-  std::vector<std::uint64_t> rejected;
-  for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
+  // Edges on no in-facet (the edges of in-facets come with the closure): in when short and
+  // Gabriel, i.e. no vertex of its link (the other vertices of its cells) strictly inside its
+  // diametral sphere. Each such edge is listed once, by the cell with the smallest handle
+  // around it; circulating stops at the first smaller cell, in-facet or link vertex inside.
+  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
+    const int c_infinite = infinite_index(c);
     for (int i = 0; i < 4; ++i) {
       for (int j = i + 1; j < 4; ++j) {
-        int k = 0;
-        while (k == i || k == j) ++k;
-        const int l = 6 - i - j - k;
+        if (i == c_infinite || j == c_infinite) continue;
+        const auto [k, l] = other_two(i, j);
         if ((c->info() & ((2u << k) | (2u << l))) != 0) continue;  // on an in-facet of c
-        if (radius(point(c, i), point(c, j), alpha_squared) == CGAL::LARGER) continue;
-        const CgalPoint& p = point(c, i);
-        const CgalPoint& q = point(c, j);
-        const bool attached = side(p, q, point(c, k)) == CGAL::ON_BOUNDED_SIDE ||
-                              side(p, q, point(c, l)) == CGAL::ON_BOUNDED_SIDE;
-        (attached ? rejected : candidates).push_back(edge_code(info(c, i), info(c, j)));
+        if (c->neighbor(k) < c || c->neighbor(l) < c) continue;    // a smaller cell decides
+        if (!short_edge(c, i, j)) continue;
+        const auto vi = c->vertex(i);
+        const auto vj = c->vertex(j);
+        // The link vertex t is strictly inside the diametral sphere of vi vj.
+        const auto attached = [&](const auto& t) {
+          return t != infinite &&
+                 strictly_in_diametral_ball(side, vi->point(), vj->point(), t->point());
+        };
+        if (attached(c->vertex(k)) || attached(c->vertex(l))) continue;
+        bool listed = true;
+        auto around = dt.incident_cells(c, i, j);
+        for (++around; listed && around != c; ++around) {
+          const typename Dt::Cell_handle e = around;
+          if (e < c) {
+            listed = false;
+            break;
+          }
+          const auto [m, o] = other_two(e->index(vi), e->index(vj));
+          listed = (e->info() & ((2u << m) | (2u << o))) == 0 && !attached(e->vertex(m)) &&
+                   !attached(e->vertex(o));
+        }
+        if (listed) lists.edges.push_back({info(c, i), info(c, j)});
       }
     }
-  }
-  std::sort(candidates.begin(), candidates.end());
-  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-  std::sort(rejected.begin(), rejected.end());
-  rejected.erase(std::unique(rejected.begin(), rejected.end()), rejected.end());
-  std::vector<std::uint64_t> kept;
-  std::set_difference(candidates.begin(), candidates.end(), rejected.begin(), rejected.end(),
-                      std::back_inserter(kept));
-  lists.edges.reserve(kept.size());
-  for (const std::uint64_t code : kept) {
-    lists.edges.push_back({static_cast<VertexId>(code >> 32), static_cast<VertexId>(code)});
   }
 }
 
@@ -217,17 +354,78 @@ double largest_nearest_neighbour(const Dt& dt, std::size_t point_count) {
   return std::sqrt(largest);
 }
 
+/// Vertex i of the input as a CGAL point, for spatial sorting indices (a readable
+/// property map: no copy of the points).
+struct InputPointMap {
+  using key_type = VertexId;
+  using value_type = CgalPoint;
+  using reference = CgalPoint;
+  using category = boost::readable_property_map_tag;
+  const std::vector<Point3>* points;
+  friend CgalPoint get(const InputPointMap& map, VertexId i) {
+    const Point3& p = (*map.points)[i];
+    return {p[0], p[1], p[2]};
+  }
+};
+
+/// Inserts P with vertex info = index, sequentially in CGAL's spatial order (what the range
+/// constructor does, without its copies of the points).
+void insert_points(SequentialDt& dt, const std::vector<Point3>& points) {
+  std::vector<VertexId> order(points.size());
+  std::iota(order.begin(), order.end(), VertexId{0});
+  const InputPointMap map{&points};
+  CGAL::spatial_sort(order.begin(), order.end(),
+                     CGAL::Spatial_sort_traits_adapter_3<Kernel, InputPointMap>(map));
+  SequentialDt::Vertex_handle hint;
+  for (const VertexId i : order) {
+    hint = dt.insert(get(map, i), hint);
+    hint->info() = i;
+  }
+}
+
+/// After insertion a vertex's info is the index of some copy of its point; makes it the
+/// first copy's and returns the sorted vertex ids and the number of duplicates.
+/// O(n) without duplicates, O(n log n) with.
 template <class Dt>
-AlphaComplex run(Dt& dt, const Prepared& prepared, const std::vector<Point3>& points,
-                 const AlphaComplexOptions& options, Clock::time_point start) {
-  AlphaComplex out;
+std::pair<std::vector<VertexId>, std::size_t> first_occurrences(Dt& dt,
+                                                                const std::vector<Point3>& points) {
+  std::vector<VertexId> ids(points.size());
+  std::iota(ids.begin(), ids.end(), VertexId{0});
+  const std::size_t vertices = dt.number_of_vertices();
+  if (vertices == points.size()) return {std::move(ids), 0};
+  // Stable: among equal points the smallest index comes first.
+  std::stable_sort(ids.begin(), ids.end(),
+                   [&](VertexId a, VertexId b) { return points[a] < points[b]; });
+  std::vector<VertexId> kept;
+  kept.reserve(vertices);
+  for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) {
+    const Point3 p{v->point().x(), v->point().y(), v->point().z()};
+    v->info() = *std::lower_bound(ids.begin(), ids.end(), p,
+                                  [&](VertexId a, const Point3& q) { return points[a] < q; });
+    kept.push_back(v->info());
+  }
+  std::sort(kept.begin(), kept.end());
+  return {std::move(kept), points.size() - vertices};
+}
+
+/// Classifies Del P into `lists` and fills `out` (all but the complex). The triangulation is
+/// the caller's and is destroyed before the complex is built (lower peak memory).
+template <class Dt>
+void classify_triangulation(Dt& dt, const std::vector<Point3>& points,
+                            const AlphaComplexOptions& options, Clock::time_point start,
+                            AlphaComplex& out, SimplexLists& lists) {
   out.point_count = points.size();
-  out.duplicate_points = prepared.duplicates;
+  if (dt.number_of_vertices() < 4) {
+    throw InputError(options.source + ": only " + std::to_string(dt.number_of_vertices()) +
+                     " distinct points; the α-complex needs at least 4 not coplanar");
+  }
   if (dt.dimension() < 3) {
-    throw InputError(options.source + ": all " + std::to_string(prepared.unique.size()) +
+    throw InputError(options.source + ": all " + std::to_string(dt.number_of_vertices()) +
                      " distinct points are " + (dt.dimension() == 2 ? "coplanar" : "collinear") +
                      "; the α-complex needs points spanning 3-D");
   }
+  auto [vertex_ids, duplicates] = first_occurrences(dt, points);
+  out.duplicate_points = duplicates;
   out.delaunay_cells = dt.number_of_finite_cells();
   out.delaunay_seconds = seconds_since(start);
 
@@ -249,16 +447,10 @@ AlphaComplex run(Dt& dt, const Prepared& prepared, const std::vector<Point3>& po
                      (out.alpha < 1.0 ? "underflows" : "overflows") +
                      " in double precision; rescale the points");
   }
-  SimplexLists lists;
   lists.vertex_count = points.size();
-  lists.vertices = prepared.vertex_ids;
+  lists.vertices = std::move(vertex_ids);
   classify(dt, out.alpha * out.alpha, lists);
   out.classify_seconds = seconds_since(classify_start);
-
-  const auto complex_start = Clock::now();
-  out.complex = SimplicialComplex3(std::move(lists));
-  out.complex_seconds = seconds_since(complex_start);
-  return out;
 }
 
 }  // namespace
@@ -271,19 +463,34 @@ AlphaComplex alpha_complex(const std::vector<Point3>& points, const AlphaComplex
       !(std::isfinite(options.alpha_factor) && options.alpha_factor > 0.0)) {
     throw InputError(options.source + ": the α factor must be finite and > 0");
   }
-  const Prepared prepared = prepare(points, options.source);
+  validate(points, options.source);
+  AlphaComplex out;
+  SimplexLists lists;
   const auto start = Clock::now();
 #ifdef CGAL_LINKED_WITH_TBB
   if (options.parallel) {
     CGAL::Bbox_3 box;
-    for (const auto& [p, id] : prepared.unique) box += p.bbox();
+    std::vector<std::pair<CgalPoint, VertexId>> input;
+    input.reserve(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      input.emplace_back(CgalPoint(points[i][0], points[i][1], points[i][2]),
+                         static_cast<VertexId>(i));
+      box += input.back().first.bbox();
+    }
     typename ParallelDt::Lock_data_structure locks(box, 50);
-    ParallelDt dt(prepared.unique.begin(), prepared.unique.end(), &locks);
-    return run(dt, prepared, points, options, start);
-  }
+    ParallelDt dt(input.begin(), input.end(), &locks);
+    classify_triangulation(dt, points, options, start, out, lists);
+  } else
 #endif
-  SequentialDt dt(prepared.unique.begin(), prepared.unique.end());
-  return run(dt, prepared, points, options, start);
+  {
+    SequentialDt dt;
+    insert_points(dt, points);
+    classify_triangulation(dt, points, options, start, out, lists);
+  }
+  const auto complex_start = Clock::now();
+  out.complex = SimplicialComplex3(std::move(lists));
+  out.complex_seconds = seconds_since(complex_start);
+  return out;
 }
 
 }  // namespace isopeel::reference

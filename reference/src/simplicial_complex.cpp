@@ -105,13 +105,15 @@ SimplicialComplex3::SimplicialComplex3(SimplexLists lists) : vertex_count_(lists
   }
   sort_unique(edges_);
 
+  // Vertex ids are below vertex_count: marking them sorts them in O(V + E).
+  std::vector<std::uint8_t> is_vertex(vertex_count_, 0);
+  for (const VertexId v : lists.vertices) is_vertex[v] = 1;
+  for (const EdgeKey& e : edges_) is_vertex[e[0]] = is_vertex[e[1]] = 1;
   vertices_ = std::move(lists.vertices);
-  vertices_.reserve(vertices_.size() + 2 * edges_.size());
-  for (const EdgeKey& e : edges_) {
-    vertices_.push_back(e[0]);
-    vertices_.push_back(e[1]);
+  vertices_.clear();
+  for (std::size_t v = 0; v < vertex_count_; ++v) {
+    if (is_vertex[v] != 0) vertices_.push_back(static_cast<VertexId>(v));
   }
-  sort_unique(vertices_);
 
   triangle_edges_.resize(triangles_.size());
   for (std::size_t t = 0; t < triangles_.size(); ++t) {

@@ -175,6 +175,28 @@ TEST(AlphaComplex, SameAsCgalOnSampledSurface) {
   expect_same_as_cgal(p, 0.2, true, "torus sample, parallel Delaunay");
 }
 
+// Far from unit scale the plain-double filters in front of the exact predicates step aside
+// (their underflow and overflow guards), so the exact predicates decide alone. Scaling P and
+// α by a power of two is exact in binary and every predicate is homogeneous, so the complex
+// must also be the unit-scale one (same ids), besides being CGAL's at that scale.
+TEST(AlphaComplex, SameAsCgalAtTinyAndHugeScales) {
+  const auto p = random_cube(300, 5);
+  AlphaComplexOptions unit;
+  unit.alpha = 0.2;
+  const AlphaComplex reference = alpha_complex(p, unit);
+  for (const int exponent : {-480, 460}) {
+    std::vector<Point3> scaled = p;
+    for (auto& q : scaled) {
+      for (double& x : q) x = std::ldexp(x, exponent);
+    }
+    const double alpha = std::ldexp(0.2, exponent);
+    const auto k = expect_same_as_cgal(scaled, alpha, false, "scaled random cube");
+    EXPECT_EQ(k.edges(), reference.complex.edges()) << exponent;
+    EXPECT_EQ(k.triangles(), reference.complex.triangles()) << exponent;
+    EXPECT_EQ(k.tetrahedra(), reference.complex.tetrahedra()) << exponent;
+  }
+}
+
 // At a tie exactly, the simplex is in (CGAL: compare != LARGER); just below it, out.
 // Unit grid 3×3×3: an edge has radius² 0.25, so at α = 0.5 the axis edges are in; at the
 // next double below 0.5 no edge is (and no triangle or tet, whose radii are larger).

@@ -59,8 +59,14 @@ struct AlphaComplex {
 /// or collinear; or when α (or alpha_factor) is not finite and > 0; a coordinate with
 /// |x| > 1e150 ("coordinates too large": squared distances would overflow); nearest-neighbour
 /// distances that underflow to 0 (e.g. denormal coordinates), or α² that under/overflows.
-/// Complexity: expected O(n log n) for the Delaunay triangulation of well-spread points,
-/// then O(#cells) for the classification and O(m log m) for the complex (m simplices in it).
+/// The exact predicates are called only where certified plain-double filters cannot decide
+/// (edge lengths against 2α, the diametral-sphere tests), so the result is CGAL's exactly.
+/// The triangulation is freed before the complex is built.
+/// Complexity: expected O(n log n) for the Delaunay triangulation of well-spread points
+/// (O(n log n) more when P has duplicates), then O(#cells) passes for the classification
+/// plus, for a short edge, one walk around it (worst case its degree) from each incident
+/// cell that is smaller than its two neighbours around the edge; O(n + m log m) for the
+/// complex (m simplices in it).
 [[nodiscard]] AlphaComplex alpha_complex(const std::vector<Point3>& points,
                                          const AlphaComplexOptions& options = {});
 

@@ -59,7 +59,7 @@ class SimplicialComplex3 {
 
   /// The closure of `lists`: all listed simplices and all their faces, all alive.
   /// \throws InputError when a simplex repeats a vertex or names a vertex ≥ vertex_count.
-  /// Complexity: O(n log n) in the number of simplices.
+  /// Complexity: O(vertex_count + n log n) for n simplices.
   explicit SimplicialComplex3(SimplexLists lists);
 
   /// The closure of the given tetrahedra (a pure 3-complex): shorthand for the constructor.
