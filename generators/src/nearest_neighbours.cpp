@@ -73,17 +73,17 @@ std::size_t PointGrid::insert(const Point3& point) {
 }
 
 std::size_t PointGrid::nearest(const Point3& query, std::size_t skip) const {
-  if (points_.empty()) return npos;
+  if (points_.empty()) return kNoPoint;
   const auto c = cell_of(query);
   std::int64_t reach_needed = 0;  // shells needed to cover every occupied cell
   for (int d = 0; d < 3; ++d) {
     reach_needed = std::max({reach_needed, c[d] - min_cell_[d], max_cell_[d] - c[d]});
   }
-  std::size_t best = npos;
+  std::size_t best = kNoPoint;
   double best_distance = std::numeric_limits<double>::infinity();
   for (std::int64_t r = 0; r <= reach_needed; ++r) {
     // Every point in shell r or beyond is at least (r − 1) cells away.
-    if (best != npos && static_cast<double>(r - 1) * cell_size_ > best_distance) break;
+    if (best != kNoPoint && static_cast<double>(r - 1) * cell_size_ > best_distance) break;
     for (std::int64_t i = -r; i <= r; ++i) {
       for (std::int64_t j = -r; j <= r; ++j) {
         const bool inner = std::abs(i) < r && std::abs(j) < r;

@@ -1,37 +1,12 @@
 #pragma once
 /// \file vec3.hpp
-/// Small vector helpers on Point3 used inside the generators library (not installed API).
+/// The vector algebra on Point3 inside the generators library (not installed API): verify's
+/// (isopeel/verify/vector3.hpp), reached through `using namespace detail;`.
 
-#include <cmath>
-
-#include <isopeel/verify/complex.hpp>
+#include <isopeel/verify/vector3.hpp>
 
 namespace isopeel::generators::detail {
 
-inline Point3 operator+(const Point3& a, const Point3& b) {
-  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
-}
-inline Point3 operator-(const Point3& a, const Point3& b) {
-  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
-inline Point3 operator*(double s, const Point3& a) {
-  return {s * a[0], s * a[1], s * a[2]};
-}
-inline double dot(const Point3& a, const Point3& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-inline Point3 cross(const Point3& a, const Point3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-inline double norm(const Point3& a) {
-  return std::sqrt(dot(a, a));
-}
-inline double distance(const Point3& a, const Point3& b) {
-  return norm(a - b);
-}
-inline Point3 normalized(const Point3& a) {
-  const double n = norm(a);
-  return n > 0.0 ? (1.0 / n) * a : Point3{0.0, 0.0, 1.0};
-}
+using namespace verify::vector3;
 
 }  // namespace isopeel::generators::detail

@@ -20,7 +20,7 @@ namespace isopeel::generators {
 /// query cell and stop once the shell is farther than the best candidate.
 class PointGrid {
  public:
-  static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
+  static constexpr std::size_t kNoPoint = std::numeric_limits<std::size_t>::max();
 
   /// An empty grid with cubic cells of side `cell_size`. \pre cell_size > 0 and finite.
   explicit PointGrid(double cell_size);
@@ -37,9 +37,9 @@ class PointGrid {
   [[nodiscard]] const Point3& point(std::size_t index) const { return points_[index]; }
   [[nodiscard]] double cell_size() const { return cell_size_; }
 
-  /// Index of the point nearest to `query` other than `skip` (npos when the grid has no
+  /// Index of the point nearest to `query` other than `skip` (kNoPoint when the grid has no
   /// other point). Complexity: O(1) expected for queries near points of a well-spread set.
-  [[nodiscard]] std::size_t nearest(const Point3& query, std::size_t skip = npos) const;
+  [[nodiscard]] std::size_t nearest(const Point3& query, std::size_t skip = kNoPoint) const;
 
   /// Whether some point lies strictly closer than `radius` to `query`. O(1) when
   /// radius ≤ a few cell sizes.
