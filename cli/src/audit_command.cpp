@@ -31,10 +31,11 @@ namespace isopeel::cli {
 
 namespace {
 
-/// The default audit (docs/audit.md): surfaces with boundary, two of them non-orientable
-/// (the Möbius band and the 3-half-twist band, whose boundary is a trefoil), a flat and a
-/// curved disk. (klein-minus-disk belongs here but the catalogue does not offer it yet.)
-const char* const kDefaultSurfaces = "moebius,band:twists=3,annulus,sphere-holes:holes=3,disk,cap";
+/// The default audit (docs/audit.md): surfaces with boundary, three of them non-orientable
+/// (the Möbius band, the 3-half-twist band, whose boundary is a trefoil, and the Klein bottle
+/// minus a disk, 2 crosscaps), a flat and a curved disk.
+const char* const kDefaultSurfaces =
+    "moebius,band:twists=3,klein-minus-disk,annulus,sphere-holes:holes=3,disk,cap";
 
 struct AuditSettings {
   std::string recipes_file;
