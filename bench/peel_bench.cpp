@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <iterator>
@@ -104,7 +105,27 @@ Measure in_child(Body body) {
 
 int main(int argc, char** argv) {
   std::vector<std::size_t> sizes;
-  for (int i = 1; i < argc; ++i) sizes.push_back(std::stoul(argv[i]));
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "-h" || arg == "--help") {
+      std::cout << "Usage: peel_bench [N ...]  (point counts >= 4; default 10000 100000 "
+                   "1000000)\nPrints a Markdown table of PEEL's stages against CGAL's Delaunay "
+                   "and advancing-front reconstruction (docs/performance.md).\n";
+      return 0;
+    }
+    std::size_t used = 0;
+    unsigned long n = 0;
+    try {
+      n = std::stoul(arg, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != arg.size() || arg.empty() || arg[0] == '-' || n < 4) {
+      std::cerr << "peel_bench: '" << arg << "' is not a point count >= 4 (see --help)\n";
+      return 2;
+    }
+    sizes.push_back(n);
+  }
   if (sizes.empty()) sizes = {10000, 100000, 1000000};
   const auto dir = std::filesystem::temp_directory_path();
 
