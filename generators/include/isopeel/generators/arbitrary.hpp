@@ -18,8 +18,9 @@
 namespace isopeel::generators {
 
 /// The kinds a recipe draws from, simplest first (shrinking moves towards index 0).
-inline constexpr std::array<const char*, 8> kRecipeKinds = {
-    "disk", "annulus", "cap", "cylinder", "band", "sphere-holes", "torus-holes", "genus-holes"};
+inline constexpr std::array<const char*, 9> kRecipeKinds = {
+    "disk",         "annulus",     "cap",         "cylinder",        "band",
+    "sphere-holes", "torus-holes", "genus-holes", "klein-minus-disk"};
 
 /// A surface of the catalogue and how to sample it.
 struct SurfaceRecipe {
@@ -27,7 +28,8 @@ struct SurfaceRecipe {
   long genus = 2;             ///< genus-holes: 2 or 3
   long holes = 1;             ///< sphere-holes 1..4, torus-holes 1..3, genus-holes 0..2
   long twists = 1;            ///< band: half-twists 0..4
-  double scale = 1.0;         ///< overall size, [0.5, 2]
+  double scale = 1.0;         ///< overall size, [0.5, 2]; klein-minus-disk: the hole factor
+                              ///< 0.25 + scale (its immersion has a fixed size)
   std::size_t points = 500;   ///< sample size
   SamplerKind sampler = SamplerKind::Poisson;
   std::uint64_t seed = 1;
@@ -49,6 +51,7 @@ struct SurfaceRecipe {
       return "torus-holes:holes=" + std::to_string(holes) + ",major=" + s +
              ",minor=" + std::to_string(0.4 * scale);
     }
+    if (kind == "klein-minus-disk") return "klein-minus-disk:hole=" + std::to_string(0.25 + scale);
     return "genus-holes:genus=" + std::to_string(genus) + ",holes=" + std::to_string(holes);
   }
 };
