@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <ostream>
 
 #include <gtest/gtest.h>
 
@@ -236,6 +237,10 @@ struct ReachCase {
   const char* spec;
   double rho;
 };
+// NOLINTNEXTLINE(readability-identifier-naming): GoogleTest looks this name up.
+void PrintTo(const ReachCase& c, std::ostream* os) {
+  *os << c.spec << " (rho " << c.rho << ")";
+}
 class ReachClosedForm : public ::testing::TestWithParam<ReachCase> {};
 
 TEST_P(ReachClosedForm, EstimateMatches) {
