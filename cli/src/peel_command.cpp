@@ -161,11 +161,7 @@ int run_peel(const PeelArguments& args) {
     nlohmann::json out = summary;
     if (expected) {
       out["expectation_met"] = mismatches.empty();
-      nlohmann::json list = nlohmann::json::array();
-      for (const auto& m : mismatches) {
-        list.push_back({{"key", m.key}, {"expected", m.expected}, {"found", m.found}});
-      }
-      out["mismatches"] = list;
+      out["mismatches"] = verify::to_json(mismatches);
     }
     std::cout << out.dump(2) << '\n';
   } else {
@@ -196,8 +192,7 @@ int run_peel(const PeelArguments& args) {
     s << "\n";
     if (expected && mismatches.empty()) s << "expectation: met\n";
     for (const auto& m : mismatches) {
-      s << "MISMATCH " << m.key << ": expected " << m.expected.dump() << ", found "
-        << m.found.dump() << "\n";
+      s << "MISMATCH " << verify::to_string(m) << "\n";
     }
     std::cout << s.str();
   }

@@ -73,14 +73,6 @@ void print_table(std::ostream& out, const nlohmann::json& r) {
   }
 }
 
-nlohmann::json mismatches_json(const std::vector<verify::Mismatch>& mismatches) {
-  nlohmann::json list = nlohmann::json::array();
-  for (const auto& m : mismatches) {
-    list.push_back({{"key", m.key}, {"expected", m.expected}, {"found", m.found}});
-  }
-  return list;
-}
-
 int run_verify(const VerifyArguments& args) {
   const std::optional<nlohmann::json> expected =
       verify::read_expectation(args.expect, args.expect_file);
@@ -107,7 +99,7 @@ int run_verify(const VerifyArguments& args) {
     if (args.json) {
       if (expected) {
         report["expectation_met"] = mismatches.empty();
-        report["mismatches"] = mismatches_json(mismatches);
+        report["mismatches"] = verify::to_json(mismatches);
       }
       std::cout << report.dump() << '\n';
       continue;
@@ -116,8 +108,7 @@ int run_verify(const VerifyArguments& args) {
     if (expected) {
       if (mismatches.empty()) std::cout << "  expectation: met\n";
       for (const auto& m : mismatches) {
-        std::cout << "  MISMATCH " << m.key << ": expected " << m.expected.dump() << ", found "
-                  << m.found.dump() << '\n';
+        std::cout << "  MISMATCH " << verify::to_string(m) << '\n';
       }
     }
   }

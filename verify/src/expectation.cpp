@@ -131,6 +131,19 @@ std::vector<Mismatch> compare_to_expectation(const nlohmann::json& report,
   return mismatches;
 }
 
+nlohmann::json to_json(const std::vector<Mismatch>& mismatches) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& m : mismatches) {
+    list.push_back({{"key", m.key}, {"expected", m.expected}, {"found", m.found}});
+  }
+  return list;
+}
+
+std::string to_string(const Mismatch& mismatch) {
+  return mismatch.key + ": expected " + mismatch.expected.dump() + ", found " +
+         mismatch.found.dump();
+}
+
 std::optional<nlohmann::json> read_expectation(const std::string& inline_json,
                                                const std::string& path) {
   if (!inline_json.empty()) return parse_expectation(inline_json, "--expect");

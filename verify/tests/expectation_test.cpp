@@ -94,6 +94,18 @@ TEST(Expectation, PerComponentMatchesAsAnAssignment) {
       1U);
 }
 
+// The commands' output forms of a mismatch, built by hand from the Mismatch fields.
+TEST(Expectation, MismatchAsJsonAndText) {
+  const Mismatch genus{"genus", json(1), json()};
+  const Mismatch loops{"boundary_loops", json(2), json(1)};
+  EXPECT_EQ(to_json(std::vector<Mismatch>{genus, loops}),
+            json::parse(R"([{"key": "genus", "expected": 1, "found": null},
+                            {"key": "boundary_loops", "expected": 2, "found": 1}])"));
+  EXPECT_EQ(to_json(std::vector<Mismatch>{}), json::array());
+  EXPECT_EQ(to_string(genus), "genus: expected 1, found null");
+  EXPECT_EQ(to_string(loops), "boundary_loops: expected 2, found 1");
+}
+
 // read_expectation: inline text wins over the file; each failure names its source.
 TEST(ReadExpectation, InlineFileOrNothing) {
   EXPECT_FALSE(read_expectation("", "").has_value());

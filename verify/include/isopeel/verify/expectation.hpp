@@ -30,6 +30,13 @@ struct Mismatch {
 [[nodiscard]] std::vector<Mismatch> compare_to_expectation(const nlohmann::json& report,
                                                            const nlohmann::json& expected);
 
+/// The mismatches as a JSON list of {"key", "expected", "found"} objects, the "mismatches" of
+/// the commands' --json output.
+[[nodiscard]] nlohmann::json to_json(const std::vector<Mismatch>& mismatches);
+
+/// One mismatch as text, "<key>: expected <json>, found <json>", the commands' MISMATCH line.
+[[nodiscard]] std::string to_string(const Mismatch& mismatch);
+
 /// The expectation a command was given: `inline_json` (the text of `--expect`) when not empty,
 /// else the contents of the file `path` (`--expect-file`) when not empty, else nullopt.
 /// \throws InputError naming the source ("--expect" or the file) if the file cannot be read,
