@@ -2,6 +2,7 @@
 /// Closure, incidences and removal for SimplicialComplex3.
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -28,23 +29,60 @@ void sort_and_check(std::array<VertexId, N>& simplex, std::size_t vertex_count, 
   }
 }
 
-template <class T>
-void sort_unique(std::vector<T>& v) {
-  std::sort(v.begin(), v.end());
-  v.erase(std::unique(v.begin(), v.end()), v.end());
+/// Sorts `keys` (each a sorted vertex tuple below vertex_count) lexicographically and removes
+/// repeats: a counting sort on the first vertex, then std::sort inside each first-vertex
+/// bucket. Fills `first` so that the keys whose first vertex is v are
+/// [first[v], first[v + 1]). O(n + vertex_count + Σ_v b_v log b_v) for buckets of b_v keys,
+/// against O(n log n) for one std::sort of all keys.
+template <std::size_t N>
+void sort_unique_by_first(std::vector<std::array<VertexId, N>>& keys, std::size_t vertex_count,
+                          std::vector<SimplexId>& first) {
+  first.assign(vertex_count + 1, 0);
+  for (const auto& k : keys) ++first[k[0] + 1];
+  for (std::size_t v = 0; v < vertex_count; ++v) first[v + 1] += first[v];
+  std::vector<std::array<VertexId, N>> sorted(keys.size());
+  {
+    std::vector<SimplexId> fill(first.begin(), first.end() - 1);
+    for (const auto& k : keys) sorted[fill[k[0]]++] = k;
+  }
+  keys.clear();
+  keys.shrink_to_fit();
+  // Compacts in place: a bucket's output starts at or before its input, so first[v] can be
+  // overwritten once the bucket's bounds are read.
+  std::size_t out = 0;
+  for (std::size_t v = 0; v < vertex_count; ++v) {
+    const auto begin = sorted.begin() + first[v];
+    const auto end = sorted.begin() + first[v + 1];
+    first[v] = static_cast<SimplexId>(out);
+    std::sort(begin, end);
+    for (auto it = begin; it != end; ++it) {
+      if (out == first[v] || sorted[out - 1] != *it) sorted[out++] = *it;
+    }
+  }
+  first[vertex_count] = static_cast<SimplexId>(out);
+  sorted.resize(out);
+  keys = std::move(sorted);
 }
 
-template <class T>
-SimplexId id_of(const std::vector<T>& sorted, const T& key) {
-  const auto it = std::lower_bound(sorted.begin(), sorted.end(), key);
-  return static_cast<SimplexId>(it - sorted.begin());
+/// Id of `key` in keys sorted by sort_unique_by_first, if present. O(log b) for the b keys
+/// that share its first vertex.
+template <std::size_t N>
+std::optional<SimplexId> find_in(const std::vector<std::array<VertexId, N>>& keys,
+                                 const std::vector<SimplexId>& first,
+                                 const std::array<VertexId, N>& key) {
+  if (key[0] + std::size_t{1} >= first.size()) return std::nullopt;
+  const auto begin = keys.begin() + first[key[0]];
+  const auto end = keys.begin() + first[key[0] + 1];
+  const auto it = std::lower_bound(begin, end, key);
+  if (it == end || *it != key) return std::nullopt;
+  return static_cast<SimplexId>(it - keys.begin());
 }
 
-template <class T>
-std::optional<SimplexId> find_in(const std::vector<T>& sorted, const T& key) {
-  const auto it = std::lower_bound(sorted.begin(), sorted.end(), key);
-  if (it == sorted.end() || *it != key) return std::nullopt;
-  return static_cast<SimplexId>(it - sorted.begin());
+/// Id of a key known to be present (a face of a simplex of the complex).
+template <std::size_t N>
+SimplexId id_of(const std::vector<std::array<VertexId, N>>& keys,
+                const std::vector<SimplexId>& first, const std::array<VertexId, N>& key) {
+  return *find_in(keys, first, key);
 }
 
 // Compressed incidence lists: for each "owner" (edge or triangle) the ids of the simplices
@@ -84,7 +122,7 @@ SimplicialComplex3::SimplicialComplex3(SimplexLists lists) : vertex_count_(lists
   }
 
   tetrahedra_ = std::move(lists.tetrahedra);
-  sort_unique(tetrahedra_);
+  sort_unique_by_first(tetrahedra_, vertex_count_, tetrahedron_first_);
 
   triangles_ = std::move(lists.triangles);
   triangles_.reserve(triangles_.size() + 4 * tetrahedra_.size());
@@ -94,7 +132,7 @@ SimplicialComplex3::SimplicialComplex3(SimplexLists lists) : vertex_count_(lists
     triangles_.push_back({s[0], s[1], s[3]});
     triangles_.push_back({s[0], s[1], s[2]});
   }
-  sort_unique(triangles_);
+  sort_unique_by_first(triangles_, vertex_count_, triangle_first_);
 
   edges_ = std::move(lists.edges);
   edges_.reserve(edges_.size() + 3 * triangles_.size());
@@ -103,7 +141,7 @@ SimplicialComplex3::SimplicialComplex3(SimplexLists lists) : vertex_count_(lists
     edges_.push_back({t[0], t[2]});
     edges_.push_back({t[1], t[2]});
   }
-  sort_unique(edges_);
+  sort_unique_by_first(edges_, vertex_count_, edge_first_);
 
   // Vertex ids are below vertex_count: marking them sorts them in O(V + E).
   std::vector<std::uint8_t> is_vertex(vertex_count_, 0);
@@ -118,21 +156,23 @@ SimplicialComplex3::SimplicialComplex3(SimplexLists lists) : vertex_count_(lists
   triangle_edges_.resize(triangles_.size());
   for (std::size_t t = 0; t < triangles_.size(); ++t) {
     const TriangleKey& k = triangles_[t];
-    triangle_edges_[t] = {id_of(edges_, EdgeKey{k[0], k[1]}), id_of(edges_, EdgeKey{k[0], k[2]}),
-                          id_of(edges_, EdgeKey{k[1], k[2]})};
+    triangle_edges_[t] = {id_of(edges_, edge_first_, EdgeKey{k[0], k[1]}),
+                          id_of(edges_, edge_first_, EdgeKey{k[0], k[2]}),
+                          id_of(edges_, edge_first_, EdgeKey{k[1], k[2]})};
   }
   tetrahedron_triangles_.resize(tetrahedra_.size());
   tetrahedron_edges_.resize(tetrahedra_.size());
   for (std::size_t s = 0; s < tetrahedra_.size(); ++s) {
     const TetKey& k = tetrahedra_[s];
     tetrahedron_triangles_[s] = {
-        id_of(triangles_, TriangleKey{k[1], k[2], k[3]}),
-        id_of(triangles_, TriangleKey{k[0], k[2], k[3]}),
-        id_of(triangles_, TriangleKey{k[0], k[1], k[3]}),
-        id_of(triangles_, TriangleKey{k[0], k[1], k[2]}),
+        id_of(triangles_, triangle_first_, TriangleKey{k[1], k[2], k[3]}),
+        id_of(triangles_, triangle_first_, TriangleKey{k[0], k[2], k[3]}),
+        id_of(triangles_, triangle_first_, TriangleKey{k[0], k[1], k[3]}),
+        id_of(triangles_, triangle_first_, TriangleKey{k[0], k[1], k[2]}),
     };
     const auto six = edges_of(k);
-    for (std::size_t i = 0; i < 6; ++i) tetrahedron_edges_[s][i] = id_of(edges_, six[i]);
+    for (std::size_t i = 0; i < 6; ++i)
+      tetrahedron_edges_[s][i] = id_of(edges_, edge_first_, six[i]);
   }
 
   build_csr(edges_.size(), triangle_edges_, edge_triangle_offsets_, edge_triangle_ids_);
@@ -173,17 +213,17 @@ std::span<const SimplexId> SimplicialComplex3::triangle_tetrahedra(SimplexId t) 
 }
 
 std::optional<SimplexId> SimplicialComplex3::find_edge(VertexId a, VertexId b) const {
-  return find_in(edges_, EdgeKey{std::min(a, b), std::max(a, b)});
+  return find_in(edges_, edge_first_, EdgeKey{std::min(a, b), std::max(a, b)});
 }
 
 std::optional<SimplexId> SimplicialComplex3::find_triangle(TriangleKey t) const {
   std::sort(t.begin(), t.end());
-  return find_in(triangles_, t);
+  return find_in(triangles_, triangle_first_, t);
 }
 
 std::optional<SimplexId> SimplicialComplex3::find_tetrahedron(TetKey s) const {
   std::sort(s.begin(), s.end());
-  return find_in(tetrahedra_, s);
+  return find_in(tetrahedra_, tetrahedron_first_, s);
 }
 
 ComplexCounts SimplicialComplex3::counts() const {

@@ -59,7 +59,8 @@ class SimplicialComplex3 {
 
   /// The closure of `lists`: all listed simplices and all their faces, all alive.
   /// \throws InputError when a simplex repeats a vertex or names a vertex ≥ vertex_count.
-  /// Complexity: O(vertex_count + n log n) for n simplices.
+  /// Complexity: O(vertex_count + n log b) for n simplices, b the most simplices of one
+  /// dimension sharing a smallest vertex (a counting sort by smallest vertex, then small sorts).
   explicit SimplicialComplex3(SimplexLists lists);
 
   /// The closure of the given tetrahedra (a pure 3-complex): shorthand for the constructor.
@@ -104,7 +105,7 @@ class SimplicialComplex3 {
   }
 
   /// Id of a simplex given by its vertices in any order, if it is in K (alive or not).
-  /// O(log n) (binary search).
+  /// O(log b): binary search among the b simplices that share its smallest vertex.
   [[nodiscard]] std::optional<SimplexId> find_edge(VertexId a, VertexId b) const;
   [[nodiscard]] std::optional<SimplexId> find_triangle(TriangleKey t) const;
   [[nodiscard]] std::optional<SimplexId> find_tetrahedron(TetKey s) const;
@@ -133,6 +134,9 @@ class SimplicialComplex3 {
   std::vector<EdgeKey> edges_;
   std::vector<TriangleKey> triangles_;
   std::vector<TetKey> tetrahedra_;
+  // The edges whose first (smallest) vertex is v are [edge_first_[v], edge_first_[v + 1]);
+  // likewise for triangles and tetrahedra (size vertex_count_ + 1).
+  std::vector<SimplexId> edge_first_, triangle_first_, tetrahedron_first_;
   std::vector<std::array<SimplexId, 3>> triangle_edges_;
   std::vector<std::array<SimplexId, 4>> tetrahedron_triangles_;
   std::vector<std::array<SimplexId, 6>> tetrahedron_edges_;
