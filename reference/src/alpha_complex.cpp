@@ -2,6 +2,7 @@
 /// C_α(P) by classifying the simplices of one Delaunay triangulation with exact predicates.
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -27,6 +28,8 @@
 #include <isopeel/reference/alpha_complex.hpp>
 #include <isopeel/verify/errors.hpp>
 
+#include "edge_set.hpp"
+
 namespace isopeel::reference {
 namespace {
 
@@ -47,9 +50,9 @@ std::string shortest(double x) {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using CgalPoint = Kernel::Point_3;
 using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<VertexId, Kernel>;
-// Cell info: bit 0 = the cell is in C_α; bit 1 + i = its facet i is in C_α.
+// Cell info: CellFlags, see classify().
 using CellBase =
-    CGAL::Triangulation_cell_base_with_info_3<std::uint8_t, Kernel,
+    CGAL::Triangulation_cell_base_with_info_3<std::uint16_t, Kernel,
                                               CGAL::Delaunay_triangulation_cell_base_3<Kernel>>;
 using SequentialDt = CGAL::Delaunay_triangulation_3<
     Kernel, CGAL::Triangulation_data_structure_3<VertexBase, CellBase, CGAL::Sequential_tag>>;
@@ -219,14 +222,56 @@ unsigned facet_pairs(int i) {
   return pair_bit(a, b) | pair_bit(a, d) | pair_bit(b, d);
 }
 
-// Cell info: bit 0 = the cell is in C_α; bit 1 + i = its facet i is in C_α.
+/// Asks the processor to fetch the cache lines of the cell `c` points to (no effect on any
+/// result): the passes below read the neighbours of some cells, which are not near them in
+/// memory, and at 10⁶ points these misses were half of the classification (perf).
+template <class Dt>
+void prefetch_cell(const typename Dt::Cell_handle& c) {
+  const char* bytes = reinterpret_cast<const char*>(&*c);
+  __builtin_prefetch(bytes);
+  __builtin_prefetch(bytes + sizeof(typename Dt::Cell) - 1);
+}
+
+/// Calls body(c) for every cell c of dt in the container's (memory) order, prefetching the
+/// neighbours n > c of the cell kPrefetchAhead places ahead: the first pass reads the
+/// neighbour of each facet it decides from the smaller cell.
+template <class Dt, class Body>
+void for_all_cells_prefetching_larger_neighbours(const Dt& dt, Body body) {
+  constexpr int kPrefetchAhead = 8;
+  const auto end = dt.all_cells_end();
+  auto ahead = dt.all_cells_begin();
+  for (int i = 0; i < kPrefetchAhead && ahead != end; ++i) ++ahead;
+  for (auto c = dt.all_cells_begin(); c != end; ++c) {
+    if (ahead != end) {
+      for (int i = 0; i < 4; ++i) {
+        if (!(ahead->neighbor(i) < ahead)) prefetch_cell<Dt>(ahead->neighbor(i));
+      }
+      ++ahead;
+    }
+    body(c);
+  }
+}
+
+/// The six vertex pairs of a cell, in the order of the edge bits of CellFlags.
+constexpr std::array<std::pair<int, int>, 6> kCellEdges{
+    {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
+
+/// Cell info, set by classify()'s first pass for the pass after it: bit i (0..3) = facet i is
+/// in C_α and was decided from this cell (the smaller of its two cells); bit 4 + e = edge
+/// kCellEdges[e] is a candidate of the edge pass (see classify()).
+using CellFlags = std::uint16_t;
+
+// C_α's simplices from a pass over the cells and a pass over the edge candidates it found.
 //
 // The passes touch a neighbouring cell only when needed: comparing handles (addresses) needs
 // no access to the cell, and each facet and edge is decided from the incident cell with the
 // smallest handle (infinite cells included), so most cells are dismissed by comparing the
 // handles they store.
+//
+// Vertex info is the vertex's rank (rank_vertices()), in [0, vertex_count); `lists` receives
+// the simplices over ranks.
 template <class Dt>
-void classify(const Dt& dt, double alpha_squared, SimplexLists& lists) {
+void classify(const Dt& dt, double alpha_squared, std::size_t vertex_count, SimplexLists& lists) {
   const auto& traits = dt.geom_traits();
   const auto radius = traits.compare_squared_radius_3_object();
   const auto side = traits.side_of_bounded_sphere_3_object();
@@ -250,26 +295,30 @@ void classify(const Dt& dt, double alpha_squared, SimplexLists& lists) {
     if (filter.longer(d2)) return false;
     return filter.shorter(d2) || radius(point(c, i), point(c, j), alpha_squared) != CGAL::LARGER;
   };
+  // The link vertex t of edge pq is strictly inside the diametral sphere of pq.
+  const auto attached = [&](const auto& p, const auto& q, const auto& t) {
+    return t != infinite && strictly_in_diametral_ball(side, p->point(), q->point(), t->point());
+  };
 
-  // Cells. A chord of a sphere is at most its diameter: one edge longer than 2α proves the
-  // circumradius > α.
-  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
-    const bool in =
-        infinite_index(c) < 0 && long_edges(c, filter) == 0 &&
-        radius(point(c, 0), point(c, 1), point(c, 2), point(c, 3), alpha_squared) != CGAL::LARGER;
-    c->info() = in ? 1 : 0;
-    if (in) lists.tetrahedra.push_back({info(c, 0), info(c, 1), info(c, 2), info(c, 3)});
-  }
-  // Finite facets, each from the smaller of its two cells. A facet with an edge longer than
-  // 2α has smallest-circumsphere radius > α, and neither cell on it is in.
-  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
+  // Pass 1: cells, facets and edge candidates. A chord of a sphere is at most its diameter:
+  // one edge longer than 2α proves the circumradius > α. Each finite facet is decided from
+  // the smaller of its two cells. An edge {i, j} of c is a candidate when it may be in C_α
+  // without an in-facet of c, as far as c and its handle-only neighbours tell: c is smaller
+  // than the two cells next to it around the edge (the smallest cell around the edge decides
+  // it), no facet of c on it was found in, the edge is short, and neither link vertex of c is
+  // strictly inside its diametral sphere.
+  for_all_cells_prefetching_larger_neighbours(dt, [&](const auto& c) {
     const int c_infinite = infinite_index(c);
     const unsigned long_mask = c_infinite < 0 ? long_edges(c, filter) : 0;
+    const bool c_in =
+        c_infinite < 0 && long_mask == 0 &&
+        radius(point(c, 0), point(c, 1), point(c, 2), point(c, 3), alpha_squared) != CGAL::LARGER;
+    if (c_in) lists.tetrahedra.push_back({info(c, 0), info(c, 1), info(c, 2), info(c, 3)});
+    unsigned flags = 0;
     for (int i = 0; i < 4; ++i) {
       if (c_infinite >= 0 && c_infinite != i) continue;  // the facet has the infinite vertex
       const auto n = c->neighbor(i);
       if (n < c) continue;
-      const bool c_in = (c->info() & 1) != 0;
       const int a = Dt::vertex_triple_index(i, 0);
       const int b = Dt::vertex_triple_index(i, 1);
       const int d = Dt::vertex_triple_index(i, 2);
@@ -280,62 +329,84 @@ void classify(const Dt& dt, double alpha_squared, SimplexLists& lists) {
                     radius(point(c, a), point(c, b), point(c, d), alpha_squared) == CGAL::LARGER)) {
         continue;
       }
-      const int m = n->index(c);
+      const auto mirror = n->vertex(n->index(c));
       const auto in_ball = [&](const auto& vertex) {
         return vertex != infinite && strictly_in_diametral_sphere(side, point(c, a), point(c, b),
                                                                   point(c, d), vertex->point());
       };
-      const bool in =
-          c_in || (n->info() & 1) != 0 || (!in_ball(c->vertex(i)) && !in_ball(n->vertex(m)));
-      if (in) {
-        c->info() = static_cast<std::uint8_t>(c->info() | (2u << i));
-        n->info() = static_cast<std::uint8_t>(n->info() | (2u << m));
+      // n is in iff its circumradius ≤ α: the same predicate its own visit applies.
+      const auto n_in = [&] {
+        return mirror != infinite && radius(point(c, a), point(c, b), point(c, d), mirror->point(),
+                                            alpha_squared) != CGAL::LARGER;
+      };
+      if (c_in || (!in_ball(c->vertex(i)) && !in_ball(mirror)) || n_in()) {
+        flags |= 1u << i;
         lists.triangles.push_back({info(c, a), info(c, b), info(c, d)});
       }
     }
-  }
-  // Edges on no in-facet (the edges of in-facets come with the closure): in when short and
-  // Gabriel, i.e. no vertex of its link (the other vertices of its cells) strictly inside its
-  // diametral sphere. Each such edge is listed once, by the cell with the smallest handle
-  // around it; circulating stops at the first smaller cell, in-facet or link vertex inside.
-  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
-    const int c_infinite = infinite_index(c);
-    for (int i = 0; i < 4; ++i) {
-      for (int j = i + 1; j < 4; ++j) {
-        if (i == c_infinite || j == c_infinite) continue;
-        const auto [k, l] = other_two(i, j);
-        if ((c->info() & ((2u << k) | (2u << l))) != 0) continue;  // on an in-facet of c
-        if (c->neighbor(k) < c || c->neighbor(l) < c) continue;    // a smaller cell decides
-        if (!short_edge(c, i, j)) continue;
-        const auto vi = c->vertex(i);
-        const auto vj = c->vertex(j);
-        // The link vertex t is strictly inside the diametral sphere of vi vj.
-        const auto attached = [&](const auto& t) {
-          return t != infinite &&
-                 strictly_in_diametral_ball(side, vi->point(), vj->point(), t->point());
-        };
-        if (attached(c->vertex(k)) || attached(c->vertex(l))) continue;
-        bool listed = true;
-        auto around = dt.incident_cells(c, i, j);
-        for (++around; listed && around != c; ++around) {
-          const typename Dt::Cell_handle e = around;
-          if (e < c) {
-            listed = false;
-            break;
-          }
-          const auto [m, o] = other_two(e->index(vi), e->index(vj));
-          listed = (e->info() & ((2u << m) | (2u << o))) == 0 && !attached(e->vertex(m)) &&
-                   !attached(e->vertex(o));
-        }
-        if (listed) lists.edges.push_back({info(c, i), info(c, j)});
-      }
+    for (std::size_t e = 0; e < kCellEdges.size(); ++e) {
+      const auto [i, j] = kCellEdges[e];
+      if (i == c_infinite || j == c_infinite) continue;
+      const auto [k, l] = other_two(i, j);
+      if ((flags & ((1u << k) | (1u << l))) != 0) continue;    // on an in-facet
+      if (c->neighbor(k) < c || c->neighbor(l) < c) continue;  // a smaller cell decides
+      if ((long_mask & pair_bit(i, j)) != 0 || !short_edge(c, i, j)) continue;
+      const auto vi = c->vertex(i);
+      const auto vj = c->vertex(j);
+      if (attached(vi, vj, c->vertex(k)) || attached(vi, vj, c->vertex(l))) continue;
+      flags |= 16u << e;
     }
+    c->info() = static_cast<CellFlags>(flags);
+  });
+  // Pass 2: the candidates. A candidate on no in-facet (the edges of in-facets come with the
+  // closure) is in when Gabriel: no vertex of its link (the other vertices of its cells)
+  // strictly inside its diametral sphere. Walking around it stops at the first smaller cell
+  // (which decides it) or link vertex inside. `on_in_facet` (all in-facets' edges) spares the
+  // walk around edges of in-facets decided from other cells: at the default α every edge of
+  // C_α is one, and these walks were a third of the classification at 10⁶ points.
+  const detail::TriangleEdgeSet on_in_facet(vertex_count, lists.triangles);
+  const auto walk = [&](const auto& c, std::size_t e) {
+    const auto [i, j] = kCellEdges[e];
+    const auto vi = c->vertex(i);
+    const auto vj = c->vertex(j);
+    auto around = dt.incident_cells(c, i, j);
+    for (++around; around != c; ++around) {
+      const typename Dt::Cell_handle n = around;
+      if (n < c) return;
+      const auto [m, o] = other_two(n->index(vi), n->index(vj));
+      if (attached(vi, vj, n->vertex(m)) || attached(vi, vj, n->vertex(o))) return;
+    }
+    lists.edges.push_back({info(c, i), info(c, j)});
+  };
+  // Walks wait in a queue of kWalksAhead while their first two cells (the neighbours of c
+  // around the edge) are prefetched: these reads were the pass's cache misses.
+  constexpr std::size_t kWalksAhead = 16;
+  std::array<std::pair<typename Dt::Cell_handle, std::size_t>, kWalksAhead> queue;
+  std::size_t queued = 0;
+  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
+    const unsigned candidates = c->info() >> 4;
+    if (candidates == 0) continue;
+    for (std::size_t e = 0; e < kCellEdges.size(); ++e) {
+      if ((candidates & (1u << e)) == 0) continue;
+      const auto [i, j] = kCellEdges[e];
+      if (on_in_facet.contains(info(c, i), info(c, j))) continue;
+      const auto [k, l] = other_two(i, j);
+      prefetch_cell<Dt>(c->neighbor(k));
+      prefetch_cell<Dt>(c->neighbor(l));
+      auto& slot = queue[queued++ % kWalksAhead];
+      if (queued > kWalksAhead) walk(slot.first, slot.second);
+      slot = {c, e};
+    }
+  }
+  for (std::size_t w = queued > kWalksAhead ? queued - kWalksAhead : 0; w < queued; ++w) {
+    walk(queue[w % kWalksAhead].first, queue[w % kWalksAhead].second);
   }
 }
 
 template <class Dt>
-double largest_nearest_neighbour(const Dt& dt, std::size_t point_count) {
-  std::vector<double> nearest(point_count, std::numeric_limits<double>::infinity());
+double largest_nearest_neighbour(const Dt& dt, std::size_t vertex_count) {
+  // Indexed by rank (vertex info): neighbouring cells update neighbouring entries.
+  std::vector<double> nearest(vertex_count, std::numeric_limits<double>::infinity());
   for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
     for (int i = 0; i < 4; ++i) {
       for (int j = i + 1; j < 4; ++j) {
@@ -347,11 +418,7 @@ double largest_nearest_neighbour(const Dt& dt, std::size_t point_count) {
       }
     }
   }
-  double largest = 0.0;
-  for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) {
-    largest = std::max(largest, nearest[v->info()]);
-  }
-  return std::sqrt(largest);
+  return std::sqrt(*std::max_element(nearest.begin(), nearest.end()));
 }
 
 /// Vertex i of the input as a CGAL point, for spatial sorting indices (a readable
@@ -383,29 +450,44 @@ void insert_points(SequentialDt& dt, const std::vector<Point3>& points) {
   }
 }
 
-/// After insertion a vertex's info is the index of some copy of its point; makes it the
-/// first copy's and returns the sorted vertex ids and the number of duplicates.
-/// O(n) without duplicates, O(n log n) with.
+/// Numbers the vertices by rank, their order in the vertex container (the insertion order,
+/// spatially coherent after a spatial sort, so per-vertex arrays indexed by rank are read
+/// coherently by the passes over the cells): before, a vertex's info is the index in P of
+/// some copy of its point; after, it is its rank. Returns input_id[rank], the index of the
+/// first copy. O(n) without duplicates, O(n log n) with.
 template <class Dt>
-std::pair<std::vector<VertexId>, std::size_t> first_occurrences(Dt& dt,
-                                                                const std::vector<Point3>& points) {
-  std::vector<VertexId> ids(points.size());
-  std::iota(ids.begin(), ids.end(), VertexId{0});
-  const std::size_t vertices = dt.number_of_vertices();
-  if (vertices == points.size()) return {std::move(ids), 0};
-  // Stable: among equal points the smallest index comes first.
-  std::stable_sort(ids.begin(), ids.end(),
-                   [&](VertexId a, VertexId b) { return points[a] < points[b]; });
-  std::vector<VertexId> kept;
-  kept.reserve(vertices);
-  for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) {
-    const Point3 p{v->point().x(), v->point().y(), v->point().z()};
-    v->info() = *std::lower_bound(ids.begin(), ids.end(), p,
-                                  [&](VertexId a, const Point3& q) { return points[a] < q; });
-    kept.push_back(v->info());
+std::vector<VertexId> rank_vertices(Dt& dt, const std::vector<Point3>& points) {
+  std::vector<VertexId> input_id;
+  input_id.reserve(dt.number_of_vertices());
+  std::vector<VertexId> by_point;
+  const bool duplicates = dt.number_of_vertices() != points.size();
+  if (duplicates) {
+    by_point.resize(points.size());
+    std::iota(by_point.begin(), by_point.end(), VertexId{0});
+    // Stable: among equal points the smallest index comes first.
+    std::stable_sort(by_point.begin(), by_point.end(),
+                     [&](VertexId a, VertexId b) { return points[a] < points[b]; });
   }
-  std::sort(kept.begin(), kept.end());
-  return {std::move(kept), points.size() - vertices};
+  for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) {
+    VertexId id = v->info();
+    if (duplicates) {
+      const Point3 p{v->point().x(), v->point().y(), v->point().z()};
+      id = *std::lower_bound(by_point.begin(), by_point.end(), p,
+                             [&](VertexId a, const Point3& q) { return points[a] < q; });
+    }
+    v->info() = static_cast<VertexId>(input_id.size());
+    input_id.push_back(id);
+  }
+  return input_id;
+}
+
+/// Replaces each vertex rank in `simplices` by its input id.
+template <std::size_t N>
+void to_input_ids(std::vector<std::array<VertexId, N>>& simplices,
+                  const std::vector<VertexId>& input_id) {
+  for (auto& s : simplices) {
+    for (VertexId& v : s) v = input_id[v];
+  }
 }
 
 /// Classifies Del P into `lists` and fills `out` (all but the complex). The triangulation is
@@ -424,13 +506,13 @@ void classify_triangulation(Dt& dt, const std::vector<Point3>& points,
                      " distinct points are " + (dt.dimension() == 2 ? "coplanar" : "collinear") +
                      "; the α-complex needs points spanning 3-D");
   }
-  auto [vertex_ids, duplicates] = first_occurrences(dt, points);
-  out.duplicate_points = duplicates;
+  std::vector<VertexId> input_id = rank_vertices(dt, points);
+  out.duplicate_points = points.size() - input_id.size();
   out.delaunay_cells = dt.number_of_finite_cells();
   out.delaunay_seconds = seconds_since(start);
 
   const auto classify_start = Clock::now();
-  out.largest_nearest_neighbour_distance = largest_nearest_neighbour(dt, points.size());
+  out.largest_nearest_neighbour_distance = largest_nearest_neighbour(dt, input_id.size());
   out.alpha = options.alpha.value_or(options.alpha_factor * out.largest_nearest_neighbour_distance);
   if (!options.alpha.has_value() && out.largest_nearest_neighbour_distance == 0.0) {
     throw InputError(options.source +
@@ -447,9 +529,12 @@ void classify_triangulation(Dt& dt, const std::vector<Point3>& points,
                      (out.alpha < 1.0 ? "underflows" : "overflows") +
                      " in double precision; rescale the points");
   }
+  classify(dt, out.alpha * out.alpha, input_id.size(), lists);
+  to_input_ids(lists.tetrahedra, input_id);
+  to_input_ids(lists.triangles, input_id);
+  to_input_ids(lists.edges, input_id);
   lists.vertex_count = points.size();
-  lists.vertices = std::move(vertex_ids);
-  classify(dt, out.alpha * out.alpha, lists);
+  lists.vertices = std::move(input_id);
   out.classify_seconds = seconds_since(classify_start);
 }
 

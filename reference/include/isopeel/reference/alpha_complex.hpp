@@ -63,10 +63,11 @@ struct AlphaComplex {
 /// (edge lengths against 2α, the diametral-sphere tests), so the result is CGAL's exactly.
 /// The triangulation is freed before the complex is built.
 /// Complexity: expected O(n log n) for the Delaunay triangulation of well-spread points
-/// (O(n log n) more when P has duplicates), then O(#cells) passes for the classification
-/// plus, for a short edge, one walk around it (worst case its degree) from each incident
-/// cell that is smaller than its two neighbours around the edge; O(n + m log m) for the
-/// complex (m simplices in it).
+/// (O(n log n) more when P has duplicates), then three O(#cells) passes for the
+/// classification (nearest neighbours; cells, facets and edge candidates; the candidates)
+/// plus, for a short edge on no triangle of C_α, one walk around it (worst case its degree)
+/// from each incident cell that is smaller than its two neighbours around the edge; for the
+/// complex O(n + m log b), m simplices in it and b the most sharing a smallest vertex.
 [[nodiscard]] AlphaComplex alpha_complex(const std::vector<Point3>& points,
                                          const AlphaComplexOptions& options = {});
 
