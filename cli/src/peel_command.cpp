@@ -110,8 +110,8 @@ int run_peel(const PeelArguments& args) {
   reference::PeelResult result = reference::peel(std::move(k.complex), peel_options, points);
   progress.stage("peeled");
 
-  const verify::TopologyReport report = verify::topology(result.surface);
   verify::OrientedComplex oriented = verify::orient_consistently(result.surface);
+  const verify::TopologyReport& report = oriented.report;
   const verify::TriangleComplex& to_write =
       oriented.all_oriented ? oriented.complex : result.surface;
 

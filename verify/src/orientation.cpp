@@ -67,6 +67,7 @@ OrientedComplex orient_consistently(const TriangleComplex& complex) {
     if (out.left_as_is[f]) ++out.faces_left_as_is;
   }
   out.all_oriented = out.faces_left_as_is == 0;
+  out.report = a.report;
   return out;
 }
 

@@ -52,6 +52,7 @@ TEST(Orientation, RestoresCoherenceOnOrientableSurfaces) {
       EXPECT_EQ(o.flipped[f], k.triangles[f] != o.complex.triangles[f]);
     }
     EXPECT_EQ(topology(o.complex), topology(k));
+    EXPECT_EQ(o.report, topology(k));  // the report from the same pass is topology()'s
   }
 }
 
@@ -69,6 +70,7 @@ TEST(Orientation, NonOrientableComponentsAreLeftAsTheyAre) {
   EXPECT_EQ(o.faces_left_as_is, moebius.triangles.size());
   EXPECT_EQ(o.flipped_faces, 0U);
   EXPECT_EQ(o.complex.triangles, moebius.triangles);
+  EXPECT_EQ(o.report, topology(moebius));
 
   // Disk (8 faces) + Möbius band: the disk part is oriented, the band part flagged.
   const auto both = testing::disjoint_union(grid(2, 2, Glue::None, Glue::None), moebius);
@@ -84,6 +86,7 @@ TEST(Orientation, NonManifoldAndDegenerateFacesAreLeftAsTheyAre) {
   const auto o = orient_consistently(k);
   EXPECT_EQ(o.faces_left_as_is, 3U);
   EXPECT_EQ(o.complex.triangles, k.triangles);
+  EXPECT_EQ(o.report, topology(k));
 }
 
 bool same_cyclic_order(const Triangle& x, const Triangle& y) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <isopeel/verify/complex.hpp>
+#include <isopeel/verify/topology.hpp>
 
 namespace isopeel::verify {
 
@@ -20,6 +21,9 @@ struct OrientedComplex {
   std::size_t faces_left_as_is = 0;
   /// No face left as is: every component is an orientable manifold, now coherently oriented.
   bool all_oriented = false;
+  /// The topology of the input, equal to topology(complex), from the same pass (so a caller
+  /// that needs both pays for one analysis).
+  TopologyReport report;
 };
 
 /// Orients every orientable manifold component coherently: across each interior edge the
