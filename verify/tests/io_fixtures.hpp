@@ -88,7 +88,13 @@ inline std::vector<std::vector<VertexId>> as_faces(const std::vector<Triangle>& 
 /// Positions rounded to float (what a file with float coordinates holds).
 inline std::vector<Point3> rounded_to_float(std::vector<Point3> positions) {
   for (auto& p : positions) {
-    for (auto& c : p) c = static_cast<double>(static_cast<float>(c));
+    for (auto& c : p) {
+      // volatile: GCC 12.2 at -O3 (Release) vectorises this loop and its epilogue drops the
+      // rounding of the last elements (reproduced outside the project: 4 of 42 left as
+      // doubles), which failed EveryFormat.*/Moebius in Release builds only.
+      const volatile float rounded = static_cast<float>(c);
+      c = rounded;
+    }
   }
   return positions;
 }

@@ -208,6 +208,7 @@ TEST_P(EveryFormat, StlAsciiAndBinaryMergeTheSoup) {
   std::vector<VertexId> first_order;
   const auto faces = testing::renumbered_by_first_occurrence(m.triangles, first_order);
   std::vector<Point3> positions;
+  positions.reserve(first_order.size());
   for (const VertexId v : first_order) positions.push_back(m.positions[v]);
   const std::size_t merged = 3 * m.triangles.size() - m.positions.size();
 
