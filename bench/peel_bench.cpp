@@ -1,19 +1,23 @@
 /// \file peel_bench.cpp
 /// Timing CLI for PEEL (docs/performance.md): for each point count, times the stages of
-/// `isopeel peel` (read, Delaunay, α-complex classification, complex, peel, write) and, on the
-/// same points, CGAL's Delaunay triangulation alone and CGAL's advancing-front surface
-/// reconstruction; each measured in its own forked process so that its peak RSS
-/// (getrusage ru_maxrss) is its own. Prints a Markdown table.
+/// `isopeel peel` (read, Delaunay, α-complex classification, complex, peel, orientation and
+/// topology report, write) and, on the same points, CGAL's Delaunay triangulation alone and
+/// CGAL's advancing-front surface reconstruction; each measured in its own forked process so
+/// that its peak RSS (getrusage ru_maxrss) is its own, all on one CPU, R times interleaved,
+/// medians printed. Prints a Markdown table.
 ///
-/// Usage: peel_bench [N ...]   (default 10000 100000 1000000)
+/// Usage: peel_bench [--cpu C] [--repeat R] [N ...]   (default 10000 100000 1000000)
 /// Points: a Möbius band (radius 1, half-width 0.3), i.i.d. by area (rejection sampling) from
 /// a fixed seed: the same points on every run.
 
+#include <algorithm>
 #include <array>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -21,11 +25,13 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CGAL/Advancing_front_surface_reconstruction.h>
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <sched.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -33,6 +39,7 @@
 #include <isopeel/reference/alpha_complex.hpp>
 #include <isopeel/reference/peel.hpp>
 #include <isopeel/verify/mesh_writer.hpp>
+#include <isopeel/verify/orientation.hpp>
 #include <isopeel/verify/point_io.hpp>
 
 namespace {
@@ -101,40 +108,82 @@ Measure in_child(Body body) {
   return m;
 }
 
+/// Field by field median of runs (upper median for an even count).
+Measure median(std::vector<Measure> runs) {
+  Measure m;
+  const auto mid = [&](auto field) {
+    std::sort(runs.begin(), runs.end(),
+              [&](const Measure& a, const Measure& b) { return field(a) < field(b); });
+    return field(runs[runs.size() / 2]);
+  };
+  for (int i = 0; i < 8; ++i) m.values[i] = mid([i](const Measure& r) { return r.values[i]; });
+  for (int i = 0; i < 4; ++i) m.counts[i] = mid([i](const Measure& r) { return r.counts[i]; });
+  m.peak_rss_kb = mid([](const Measure& r) { return r.peak_rss_kb; });
+  return m;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<std::size_t> sizes;
+  unsigned long cpu = 0;
+  unsigned long repeat = 3;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "-h" || arg == "--help") {
-      std::cout << "Usage: peel_bench [N ...]  (point counts >= 4; default 10000 100000 "
-                   "1000000)\nPrints a Markdown table of PEEL's stages against CGAL's Delaunay "
-                   "and advancing-front reconstruction (docs/performance.md).\n";
+      std::cout << "Usage: peel_bench [--cpu C] [--repeat R] [N ...]\n"
+                   "  N          point counts >= 4 (default 10000 100000 1000000)\n"
+                   "  --cpu C    run every measurement on CPU C (default 0): the ratios compare\n"
+                   "             runs on one core (on the shared VM the two cores differ by ~30%)\n"
+                   "  --repeat R run the three measurements R times, interleaved, and print the\n"
+                   "             median of each column (default 3)\n"
+                   "Prints a Markdown table of PEEL's stages against CGAL's Delaunay and "
+                   "advancing-front reconstruction (docs/performance.md).\n";
       return 0;
     }
+    const bool option = arg == "--cpu" || arg == "--repeat";
+    const std::string value = option && i + 1 < argc ? argv[++i] : arg;
     std::size_t used = 0;
     unsigned long n = 0;
     try {
-      n = std::stoul(arg, &used);
+      n = std::stoul(value, &used);
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used != arg.size() || arg.empty() || arg[0] == '-' || n < 4) {
-      std::cerr << "peel_bench: '" << arg << "' is not a point count >= 4 (see --help)\n";
+    const bool number = used == value.size() && !value.empty() && value[0] != '-';
+    if (arg == "--cpu" && number) {
+      cpu = n;
+    } else if (arg == "--repeat" && number && n >= 1) {
+      repeat = n;
+    } else if (!option && number && n >= 4) {
+      sizes.push_back(n);
+    } else {
+      std::cerr << "peel_bench: '" << value << "' is not "
+                << (arg == "--cpu"      ? "a CPU number"
+                    : arg == "--repeat" ? "a repeat count >= 1"
+                                        : "a point count >= 4")
+                << " (see --help)\n";
       return 2;
     }
-    sizes.push_back(n);
   }
   if (sizes.empty()) sizes = {10000, 100000, 1000000};
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (cpu < CPU_SETSIZE) CPU_SET(cpu, &set);
+  if (cpu >= CPU_SETSIZE || sched_setaffinity(0, sizeof set, &set) != 0) {
+    std::cerr << "peel_bench: cannot run on CPU " << cpu << ": " << std::strerror(errno) << "\n";
+    return 2;
+  }
   const auto dir = std::filesystem::temp_directory_path();
 
   std::printf(
-      "| points | read | Delaunay (in PEEL) | classify | complex | peel | write | **PEEL total** | "
+      "| points | read | Delaunay (in PEEL) | classify | complex | peel | orient + report | write "
+      "| "
+      "**PEEL total** | "
       "PEEL w/o I/O | Delaunay alone | AFSR | PEEL / Delaunay | AFSR / PEEL | RSS PEEL | RSS "
       "Delaunay | RSS "
       "ratio | tets | stuck "
-      "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+      "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
       "\n");
   for (const std::size_t n : sizes) {
     const auto input = dir / ("isopeel_bench_" + std::to_string(n) + ".xyz");
@@ -143,57 +192,72 @@ int main(int argc, char** argv) {
       const auto points = moebius_points(n, 2009);
       isopeel::verify::write_points(input, points);
     }
-    const Measure peel = in_child([&](Measure& m) {
-      const auto t0 = Clock::now();
-      auto t = Clock::now();
-      const auto points = isopeel::verify::read_points(input);
-      m.values[0] = since(t);
-      const auto k = isopeel::reference::alpha_complex(points);
-      m.values[1] = k.delaunay_seconds;
-      m.values[2] = k.classify_seconds;
-      m.values[3] = k.complex_seconds;
-      m.counts[0] = static_cast<long>(k.complex.counts().tetrahedra);
-      t = Clock::now();
-      auto result = isopeel::reference::peel(k.complex, isopeel::reference::PeelOptions{}, points);
-      m.values[4] = since(t);
-      m.counts[1] = static_cast<long>(result.stuck.size());
-      t = Clock::now();
-      isopeel::verify::write_mesh(output, points, result.surface);
-      m.values[5] = since(t);
-      m.values[6] = since(t0);
-    });
-    const Measure delaunay = in_child([&](Measure& m) {
-      const auto points = isopeel::verify::read_points(input);
-      std::vector<Kernel::Point_3> cgal;
-      cgal.reserve(points.size());
-      for (const auto& p : points) cgal.emplace_back(p[0], p[1], p[2]);
-      const auto t = Clock::now();
-      CGAL::Delaunay_triangulation_3<Kernel> dt(cgal.begin(), cgal.end());
-      m.values[0] = since(t);
-      m.counts[0] = static_cast<long>(dt.number_of_finite_cells());
-    });
-    const Measure afsr = in_child([&](Measure& m) {
-      const auto points = isopeel::verify::read_points(input);
-      std::vector<Kernel::Point_3> cgal;
-      cgal.reserve(points.size());
-      for (const auto& p : points) cgal.emplace_back(p[0], p[1], p[2]);
-      std::vector<std::array<std::size_t, 3>> facets;
-      const auto t = Clock::now();
-      CGAL::advancing_front_surface_reconstruction(cgal.begin(), cgal.end(),
-                                                   std::back_inserter(facets));
-      m.values[0] = since(t);
-      m.counts[0] = static_cast<long>(facets.size());
-    });
+    std::vector<Measure> peel_runs, delaunay_runs, afsr_runs;
+    for (unsigned long r = 0; r < repeat; ++r) {
+      peel_runs.push_back(in_child([&](Measure& m) {
+        const auto t0 = Clock::now();
+        auto t = Clock::now();
+        const auto points = isopeel::verify::read_points(input);
+        m.values[0] = since(t);
+        auto k = isopeel::reference::alpha_complex(points);
+        m.values[1] = k.delaunay_seconds;
+        m.values[2] = k.classify_seconds;
+        m.values[3] = k.complex_seconds;
+        m.counts[0] = static_cast<long>(k.complex.counts().tetrahedra);
+        t = Clock::now();
+        auto result = isopeel::reference::peel(std::move(k.complex),
+                                               isopeel::reference::PeelOptions{}, points);
+        m.values[4] = since(t);
+        m.counts[1] = static_cast<long>(result.stuck.size());
+        // As `isopeel peel`: orient the output (its topology report comes from the same
+        // pass), then write it.
+        t = Clock::now();
+        const auto oriented = isopeel::verify::orient_consistently(result.surface);
+        m.values[7] = since(t);
+        m.counts[2] = oriented.report.boundary_loops;
+        t = Clock::now();
+        isopeel::verify::write_mesh(output, points,
+                                    oriented.all_oriented ? oriented.complex : result.surface);
+        m.values[5] = since(t);
+        m.values[6] = since(t0);
+      }));
+      delaunay_runs.push_back(in_child([&](Measure& m) {
+        const auto points = isopeel::verify::read_points(input);
+        std::vector<Kernel::Point_3> cgal;
+        cgal.reserve(points.size());
+        for (const auto& p : points) cgal.emplace_back(p[0], p[1], p[2]);
+        const auto t = Clock::now();
+        CGAL::Delaunay_triangulation_3<Kernel> dt(cgal.begin(), cgal.end());
+        m.values[0] = since(t);
+        m.counts[0] = static_cast<long>(dt.number_of_finite_cells());
+      }));
+      afsr_runs.push_back(in_child([&](Measure& m) {
+        const auto points = isopeel::verify::read_points(input);
+        std::vector<Kernel::Point_3> cgal;
+        cgal.reserve(points.size());
+        for (const auto& p : points) cgal.emplace_back(p[0], p[1], p[2]);
+        std::vector<std::array<std::size_t, 3>> facets;
+        const auto t = Clock::now();
+        CGAL::advancing_front_surface_reconstruction(cgal.begin(), cgal.end(),
+                                                     std::back_inserter(facets));
+        m.values[0] = since(t);
+        m.counts[0] = static_cast<long>(facets.size());
+      }));
+    }
+    const Measure peel = median(peel_runs);
+    const Measure delaunay = median(delaunay_runs);
+    const Measure afsr = median(afsr_runs);
     std::filesystem::remove(input);
     std::filesystem::remove(output);
     const double total = peel.values[6];
     std::printf(
-        "| %zu | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | **%.3f** | %.3f | %.3f | %.3f | %.2f× | "
+        "| %zu | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | **%.3f** | %.3f | %.3f | %.3f | "
+        "%.2f× | "
         "%.2f× "
         "| %.0f MB | %.0f MB | %.2f× | %ld | %ld |\n",
         n, peel.values[0], peel.values[1], peel.values[2], peel.values[3], peel.values[4],
-        peel.values[5], total, total - peel.values[0] - peel.values[5], delaunay.values[0],
-        afsr.values[0], total / delaunay.values[0], afsr.values[0] / total,
+        peel.values[7], peel.values[5], total, total - peel.values[0] - peel.values[5],
+        delaunay.values[0], afsr.values[0], total / delaunay.values[0], afsr.values[0] / total,
         static_cast<double>(peel.peak_rss_kb) / 1024.0,
         static_cast<double>(delaunay.peak_rss_kb) / 1024.0,
         static_cast<double>(peel.peak_rss_kb) / static_cast<double>(delaunay.peak_rss_kb),
