@@ -16,6 +16,7 @@ target_link_libraries(topology_bench PRIVATE isopeel::verify benchmark::benchmar
 
 # peel_bench: stage timings of `isopeel peel` vs CGAL's Delaunay and advancing-front
 # reconstruction, peak RSS per forked measurement (docs/performance.md).
+include(CGAL_TBB_support)
 add_executable(peel_bench peel_bench.cpp)
 isopeel_target_defaults(peel_bench)
-target_link_libraries(peel_bench PRIVATE isopeel::reference CGAL::CGAL)
+target_link_libraries(peel_bench PRIVATE isopeel::reference CGAL::CGAL CGAL::TBB_support)

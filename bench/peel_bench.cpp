@@ -6,7 +6,7 @@
 /// that its peak RSS (getrusage ru_maxrss) is its own, all on one CPU, R times interleaved,
 /// medians printed. Prints a Markdown table.
 ///
-/// Usage: peel_bench [--cpu C] [--repeat R] [N ...]   (default 10000 100000 1000000)
+/// Usage: peel_bench [--cpu C | --parallel] [--repeat R] [N ...]   (default 10000 100000 1000000)
 /// Points: a Möbius band (radius 1, half-width 0.3), i.i.d. by area (rejection sampling) from
 /// a fixed seed: the same points on every run.
 
@@ -46,6 +46,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+#ifdef CGAL_LINKED_WITH_TBB
+using ParallelDelaunay = CGAL::Delaunay_triangulation_3<
+    Kernel, CGAL::Triangulation_data_structure_3<CGAL::Triangulation_vertex_base_3<Kernel>,
+                                                 CGAL::Delaunay_triangulation_cell_base_3<Kernel>,
+                                                 CGAL::Parallel_tag>>;
+#endif
 using isopeel::Point3;
 
 double since(Clock::time_point t) {
@@ -128,15 +134,29 @@ int main(int argc, char** argv) {
   std::vector<std::size_t> sizes;
   unsigned long cpu = 0;
   unsigned long repeat = 3;
+  bool parallel = false;
+  bool cpu_given = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
+    if (arg == "--parallel") {
+#ifdef CGAL_LINKED_WITH_TBB
+      parallel = true;
+      continue;
+#else
+      std::cerr << "peel_bench: --parallel needs a build with TBB (CGAL_LINKED_WITH_TBB)\n";
+      return 2;
+#endif
+    }
     if (arg == "-h" || arg == "--help") {
-      std::cout << "Usage: peel_bench [--cpu C] [--repeat R] [N ...]\n"
+      std::cout << "Usage: peel_bench [--cpu C | --parallel] [--repeat R] [N ...]\n"
                    "  N          point counts >= 4 (default 10000 100000 1000000)\n"
                    "  --cpu C    run every measurement on CPU C (default 0): the ratios compare\n"
                    "             runs on one core (on the shared VM the two cores differ by ~30%)\n"
                    "  --repeat R run the three measurements R times, interleaved, and print the\n"
                    "             median of each column (default 3)\n"
+                   "  --parallel PEEL builds its Delaunay triangulation with TBB (isopeel peel\n"
+                   "             --parallel) and 'Delaunay alone' is CGAL's parallel Delaunay, on\n"
+                   "             all CPUs (not with --cpu); AFSR has no parallel mode\n"
                    "Prints a Markdown table of PEEL's stages against CGAL's Delaunay and "
                    "advancing-front reconstruction (docs/performance.md).\n";
       return 0;
@@ -153,6 +173,7 @@ int main(int argc, char** argv) {
     const bool number = used == value.size() && !value.empty() && value[0] != '-';
     if (arg == "--cpu" && number) {
       cpu = n;
+      cpu_given = true;
     } else if (arg == "--repeat" && number && n >= 1) {
       repeat = n;
     } else if (!option && number && n >= 4) {
@@ -167,10 +188,14 @@ int main(int argc, char** argv) {
     }
   }
   if (sizes.empty()) sizes = {10000, 100000, 1000000};
+  if (parallel && cpu_given) {
+    std::cerr << "peel_bench: --parallel runs on all CPUs; drop --cpu (see --help)\n";
+    return 2;
+  }
   cpu_set_t set;
   CPU_ZERO(&set);
   if (cpu < CPU_SETSIZE) CPU_SET(cpu, &set);
-  if (cpu >= CPU_SETSIZE || sched_setaffinity(0, sizeof set, &set) != 0) {
+  if (!parallel && (cpu >= CPU_SETSIZE || sched_setaffinity(0, sizeof set, &set) != 0)) {
     std::cerr << "peel_bench: cannot run on CPU " << cpu << ": " << std::strerror(errno) << "\n";
     return 2;
   }
@@ -199,7 +224,9 @@ int main(int argc, char** argv) {
         auto t = Clock::now();
         const auto points = isopeel::verify::read_points(input);
         m.values[0] = since(t);
-        auto k = isopeel::reference::alpha_complex(points);
+        isopeel::reference::AlphaComplexOptions options;
+        options.parallel = parallel;
+        auto k = isopeel::reference::alpha_complex(points, options);
         m.values[1] = k.delaunay_seconds;
         m.values[2] = k.classify_seconds;
         m.values[3] = k.complex_seconds;
@@ -227,7 +254,16 @@ int main(int argc, char** argv) {
         cgal.reserve(points.size());
         for (const auto& p : points) cgal.emplace_back(p[0], p[1], p[2]);
         const auto t = Clock::now();
-        CGAL::Delaunay_triangulation_3<Kernel> dt(cgal.begin(), cgal.end());
+#ifdef CGAL_LINKED_WITH_TBB
+        if (parallel) {
+          ParallelDelaunay::Lock_data_structure locks(CGAL::bbox_3(cgal.begin(), cgal.end()), 50);
+          const ParallelDelaunay dt(cgal.begin(), cgal.end(), &locks);
+          m.values[0] = since(t);
+          m.counts[0] = static_cast<long>(dt.number_of_finite_cells());
+          return;
+        }
+#endif
+        const CGAL::Delaunay_triangulation_3<Kernel> dt(cgal.begin(), cgal.end());
         m.values[0] = since(t);
         m.counts[0] = static_cast<long>(dt.number_of_finite_cells());
       }));
