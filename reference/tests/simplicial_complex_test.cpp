@@ -1,7 +1,11 @@
 /// \file simplicial_complex_test.cpp
 /// SimplicialComplex3: closure, counts, incidences, removal rules.
 
+#include <algorithm>
+#include <random>
+#include <set>
 #include <stdexcept>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -55,6 +59,90 @@ TEST(SimplicialComplex3, KeepsIsolatedVerticesAndEdges) {
   const SimplicialComplex3 k(lists);
   EXPECT_EQ(k.counts(), (ComplexCounts{3, 1, 0, 0, 2}));
   EXPECT_EQ(k.vertices(), (std::vector<VertexId>{0, 1, 5}));
+}
+
+// The stored simplices and ids against an independent construction: std::set of every face
+// of random tetrahedra, triangles and edges over scattered vertex labels (repeats included).
+// Ids are positions in the lexicographic order; find_* returns them for every face and
+// nothing for random non-faces, including vertex ids beyond the range.
+TEST(SimplicialComplex3, SimplicesAndIdsMatchAnIndependentClosure) {
+  std::mt19937 rng(2009);
+  constexpr VertexId kRange = 60;
+  std::uniform_int_distribution<VertexId> vertex(0, kRange - 1);
+  const auto distinct = [&](std::size_t n) {
+    std::vector<VertexId> v;
+    while (v.size() < n) {
+      const VertexId x = vertex(rng);
+      if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
+    }
+    return v;
+  };
+  SimplexLists lists;
+  lists.vertex_count = kRange;
+  std::set<TetKey> tets;
+  std::set<TriangleKey> triangles;
+  std::set<EdgeKey> edges;
+  const auto add_triangle = [&](std::vector<VertexId> v) {
+    std::sort(v.begin(), v.end());
+    triangles.insert({v[0], v[1], v[2]});
+    edges.insert({v[0], v[1]});
+    edges.insert({v[0], v[2]});
+    edges.insert({v[1], v[2]});
+  };
+  for (int i = 0; i < 40; ++i) {
+    auto v = distinct(4);
+    lists.tetrahedra.push_back({v[0], v[1], v[2], v[3]});
+    std::sort(v.begin(), v.end());
+    tets.insert({v[0], v[1], v[2], v[3]});
+    for (int skip = 0; skip < 4; ++skip) {
+      std::vector<VertexId> t;
+      for (int j = 0; j < 4; ++j) {
+        if (j != skip) t.push_back(v[static_cast<std::size_t>(j)]);
+      }
+      add_triangle(t);
+    }
+  }
+  for (int i = 0; i < 40; ++i) {
+    const auto v = distinct(3);
+    lists.triangles.push_back({v[0], v[1], v[2]});
+    add_triangle(v);
+  }
+  for (int i = 0; i < 20; ++i) {
+    const auto v = distinct(2);
+    lists.edges.push_back({v[0], v[1]});
+    edges.insert({std::min(v[0], v[1]), std::max(v[0], v[1])});
+  }
+  const SimplicialComplex3 k(lists);
+  EXPECT_EQ(k.tetrahedra(), std::vector<TetKey>(tets.begin(), tets.end()));
+  EXPECT_EQ(k.triangles(), std::vector<TriangleKey>(triangles.begin(), triangles.end()));
+  EXPECT_EQ(k.edges(), std::vector<EdgeKey>(edges.begin(), edges.end()));
+  for (SimplexId e = 0; e < k.edges().size(); ++e) {
+    EXPECT_EQ(k.find_edge(k.edges()[e][1], k.edges()[e][0]), e);
+  }
+  for (SimplexId t = 0; t < k.triangles().size(); ++t) {
+    const TriangleKey& key = k.triangles()[t];
+    EXPECT_EQ(k.find_triangle({key[2], key[0], key[1]}), t);
+    // The triangle's edges, in the documented order {v0v1, v0v2, v1v2}.
+    EXPECT_EQ(k.triangle_edges(t),
+              (std::array<SimplexId, 3>{*k.find_edge(key[0], key[1]), *k.find_edge(key[0], key[2]),
+                                        *k.find_edge(key[1], key[2])}));
+  }
+  for (SimplexId s = 0; s < k.tetrahedra().size(); ++s) {
+    const TetKey& key = k.tetrahedra()[s];
+    EXPECT_EQ(k.find_tetrahedron({key[3], key[1], key[0], key[2]}), s);
+  }
+  for (int i = 0; i < 200; ++i) {
+    const auto v = distinct(4);
+    EXPECT_EQ(k.find_edge(v[0], v[1]).has_value(),
+              edges.count({std::min(v[0], v[1]), std::max(v[0], v[1])}) == 1);
+    auto t = std::vector<VertexId>(v.begin(), v.begin() + 3);
+    std::sort(t.begin(), t.end());
+    EXPECT_EQ(k.find_triangle({v[0], v[1], v[2]}).has_value(),
+              triangles.count({t[0], t[1], t[2]}) == 1);
+  }
+  EXPECT_FALSE(k.find_edge(3, kRange + 5).has_value());
+  EXPECT_FALSE(k.find_edge(kRange + 5, kRange + 7).has_value());
+  EXPECT_FALSE(k.find_triangle({kRange, kRange + 1, kRange + 2}).has_value());
 }
 
 TEST(SimplicialComplex3, RejectsBadSimplices) {
