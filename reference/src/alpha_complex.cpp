@@ -26,6 +26,7 @@
 #include <boost/property_map/property_map.hpp>
 
 #include <isopeel/reference/alpha_complex.hpp>
+#include <isopeel/reference/peel_sequence.hpp>
 #include <isopeel/verify/errors.hpp>
 
 #include "edge_set.hpp"
@@ -252,13 +253,9 @@ void for_all_cells_prefetching_larger_neighbours(const Dt& dt, Body body) {
   }
 }
 
-/// The six vertex pairs of a cell, in the order of the edge bits of CellFlags.
-constexpr std::array<std::pair<int, int>, 6> kCellEdges{
-    {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
-
 /// Cell info, set by classify()'s first pass for the pass after it: bit i (0..3) = facet i is
 /// in C_α and was decided from this cell (the smaller of its two cells); bit 4 + e = edge
-/// kCellEdges[e] is a candidate of the edge pass (see classify()).
+/// kTetEdgeEnds[e] is a candidate of the edge pass (see classify()).
 using CellFlags = std::uint16_t;
 
 // C_α's simplices from a pass over the cells and a pass over the edge candidates it found.
@@ -344,8 +341,8 @@ void classify(const Dt& dt, double alpha_squared, std::size_t vertex_count, Simp
         lists.triangles.push_back({info(c, a), info(c, b), info(c, d)});
       }
     }
-    for (std::size_t e = 0; e < kCellEdges.size(); ++e) {
-      const auto [i, j] = kCellEdges[e];
+    for (std::size_t e = 0; e < kTetEdgeEnds.size(); ++e) {
+      const auto [i, j] = kTetEdgeEnds[e];
       if (i == c_infinite || j == c_infinite) continue;
       const auto [k, l] = other_two(i, j);
       if ((flags & ((1u << k) | (1u << l))) != 0) continue;    // on an in-facet
@@ -366,7 +363,7 @@ void classify(const Dt& dt, double alpha_squared, std::size_t vertex_count, Simp
   // C_α is one, and these walks were a third of the classification at 10⁶ points.
   const detail::TriangleEdgeSet on_in_facet(vertex_count, lists.triangles);
   const auto walk = [&](const auto& c, std::size_t e) {
-    const auto [i, j] = kCellEdges[e];
+    const auto [i, j] = kTetEdgeEnds[e];
     const auto vi = c->vertex(i);
     const auto vj = c->vertex(j);
     auto around = dt.incident_cells(c, i, j);
@@ -386,9 +383,9 @@ void classify(const Dt& dt, double alpha_squared, std::size_t vertex_count, Simp
   for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
     const unsigned candidates = c->info() >> 4;
     if (candidates == 0) continue;
-    for (std::size_t e = 0; e < kCellEdges.size(); ++e) {
+    for (std::size_t e = 0; e < kTetEdgeEnds.size(); ++e) {
       if ((candidates & (1u << e)) == 0) continue;
-      const auto [i, j] = kCellEdges[e];
+      const auto [i, j] = kTetEdgeEnds[e];
       if (on_in_facet.contains(info(c, i), info(c, j))) continue;
       const auto [k, l] = other_two(i, j);
       prefetch_cell<Dt>(c->neighbor(k));

@@ -26,10 +26,7 @@ std::size_t local_edge_index(const SimplicialComplex3& k, SimplexId s, SimplexId
 // the two vertices of the opposite edge (local edge 5 − i).
 std::array<SimplexId, 2> triangles_on_edge(const SimplicialComplex3& k, SimplexId s,
                                            std::size_t i) {
-  // Vertex positions (0..3) of local edge i in edges_of() order: 01 02 03 12 13 23.
-  static constexpr std::array<std::array<int, 2>, 6> kEnds{
-      {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
-  const auto& opposite = kEnds[5 - i];
+  const auto& opposite = kTetEdgeEnds[5 - i];
   const auto& faces = k.tetrahedron_triangles(s);
   return {faces[static_cast<std::size_t>(opposite[0])],
           faces[static_cast<std::size_t>(opposite[1])]};

@@ -51,11 +51,19 @@ struct PeelSequence {
   return edge[0] != edge[1] && found == 2;
 }
 
-/// The six edges of a sorted tet in a fixed order: 01, 02, 03, 12, 13, 23 (index pairs into
-/// `tet`). Edge i and edge 5 − i are opposite (vertex-disjoint).
+/// The six edges of a tetrahedron as pairs of vertex positions (0..3), in the fixed order
+/// 01, 02, 03, 12, 13, 23. Edge i and edge 5 − i are opposite (vertex-disjoint).
+inline constexpr std::array<std::array<int, 2>, 6> kTetEdgeEnds{
+    {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
+
+/// The six edges of a sorted tet in the order of kTetEdgeEnds.
 [[nodiscard]] inline std::array<EdgeKey, 6> edges_of(const TetKey& tet) {
-  return {EdgeKey{tet[0], tet[1]}, EdgeKey{tet[0], tet[2]}, EdgeKey{tet[0], tet[3]},
-          EdgeKey{tet[1], tet[2]}, EdgeKey{tet[1], tet[3]}, EdgeKey{tet[2], tet[3]}};
+  std::array<EdgeKey, 6> edges{};
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    edges[i] = {tet[static_cast<std::size_t>(kTetEdgeEnds[i][0])],
+                tet[static_cast<std::size_t>(kTetEdgeEnds[i][1])]};
+  }
+  return edges;
 }
 
 /// The edge opposite `edge` in `tet` (the one sharing no vertex with it).
