@@ -1,9 +1,10 @@
 #pragma once
 /// \file large_array.hpp
 /// (private) A fixed-size array of trivially copyable values for the multi-megabyte scratch
-/// arrays of the topology pass. Not value-initialised (each user writes before reading), and
-/// on Linux backed by transparent huge pages where the kernel allows it (madvise), which cuts
-/// the page faults of touching fresh memory — a quarter of topology()'s time with 4 KiB pages.
+/// arrays of the topology pass and the bytes of an input file. Not value-initialised (each user
+/// writes before reading), and on Linux backed by transparent huge pages where the kernel allows it
+/// (madvise), which cuts the page faults of touching fresh memory — a quarter of topology()'s time
+/// with 4 KiB pages.
 
 #include <cstddef>
 #include <cstdlib>
@@ -60,6 +61,12 @@ class LargeArray {
   }
   [[nodiscard]] std::size_t size() const {
     return size_;
+  }
+  [[nodiscard]] T* data() {
+    return data_;
+  }
+  [[nodiscard]] const T* data() const {
+    return data_;
   }
   void fill(const T& value) {
     for (std::size_t i = 0; i < size_; ++i) data_[i] = value;

@@ -28,7 +28,8 @@ PolygonMesh read_polygon_mesh(const std::filesystem::path& path) {
     throw InputError(source + ": unknown mesh format '" + extension +
                      "' (expected .off, .ply, .obj or .stl)");
   }
-  const std::string bytes = detail::read_whole_file(path);
+  const detail::FileBytes file = detail::read_whole_file(path);
+  const std::string_view bytes = file.view();
   if (bytes.empty()) throw InputError(source + ": empty file");
   return reader(source, bytes);
 }

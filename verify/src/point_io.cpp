@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -16,6 +17,10 @@ namespace {
 
 std::vector<Point3> read_xyz(const std::string& source, std::string_view bytes) {
   std::vector<Point3> points;
+  // Reserving spares the copies and page faults of regrowth: a point takes a line, of at
+  // least 6 bytes with its newline ("x y z\n"; the last line may lack the newline).
+  const auto newlines = static_cast<std::size_t>(std::count(bytes.begin(), bytes.end(), '\n'));
+  points.reserve(std::min(newlines + 1, (bytes.size() + 1) / 6));
   detail::TextLines lines(bytes);
   std::string_view line;
   std::string_view token;
@@ -85,7 +90,8 @@ std::vector<Point3> read_points(const std::filesystem::path& path) {
     throw InputError(source + ": unknown point format '" + extension +
                      "' (expected .xyz, .ply or .off)");
   }
-  const std::string bytes = detail::read_whole_file(path);
+  const detail::FileBytes file = detail::read_whole_file(path);
+  const std::string_view bytes = file.view();
   if (bytes.empty()) throw InputError(source + ": empty file");
   if (extension == ".xyz") return read_xyz(source, bytes);
   auto mesh =

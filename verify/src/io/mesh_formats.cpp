@@ -7,7 +7,7 @@
 
 namespace isopeel::verify::detail {
 
-std::string read_whole_file(const std::filesystem::path& path) {
+FileBytes read_whole_file(const std::filesystem::path& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
     throw InputError(path.string() + ": cannot read: is a folder");
@@ -16,7 +16,7 @@ std::string read_whole_file(const std::filesystem::path& path) {
   if (!in) throw InputError(path.string() + ": cannot open for reading");
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) throw InputError(path.string() + ": cannot read: " + ec.message());
-  std::string bytes(size, '\0');
+  FileBytes bytes(size);
   in.read(bytes.data(), static_cast<std::streamsize>(size));
   if (static_cast<std::size_t>(in.gcount()) != size) {
     throw InputError(path.string() + ": cannot read the whole file");

@@ -12,10 +12,25 @@
 
 #include <isopeel/verify/polygon_mesh.hpp>
 
+#include "large_array.hpp"
+
 namespace isopeel::verify::detail {
 
-/// The whole file as bytes. \throws InputError when it cannot be opened or read.
-[[nodiscard]] std::string read_whole_file(const std::filesystem::path& path);
+/// The bytes of a whole file: not zero-filled first, and on huge pages where the kernel allows
+/// (read_points of a 120 MB .xyz, 10⁶ points with normals: 0.87 s with a zeroed std::string,
+/// 0.37 s with this, on one core of the VM of docs/performance.md).
+class FileBytes {
+ public:
+  explicit FileBytes(std::size_t size) : bytes_(size) {}
+  [[nodiscard]] char* data() { return bytes_.data(); }
+  [[nodiscard]] std::string_view view() const { return {bytes_.data(), bytes_.size()}; }
+
+ private:
+  LargeArray<char> bytes_;
+};
+
+/// The whole file. \throws InputError when it cannot be opened or read.
+[[nodiscard]] FileBytes read_whole_file(const std::filesystem::path& path);
 
 /// Throws InputError "<source>: line <line>: <what>".
 [[noreturn]] void fail_at_line(const std::string& source, std::size_t line,
