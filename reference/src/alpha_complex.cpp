@@ -253,10 +253,12 @@ void for_all_cells_prefetching_larger_neighbours(const Dt& dt, Body body) {
   }
 }
 
-/// Cell info, set by classify()'s first pass for the pass after it: bit i (0..3) = facet i is
+/// Cell info, set by classify()'s first pass for the passes after it: bit i (0..3) = facet i is
 /// in C_α and was decided from this cell (the smaller of its two cells); bit 4 + e = edge
-/// kTetEdgeEnds[e] is a candidate of the edge pass (see classify()).
+/// kTetEdgeEnds[e] is a candidate of the edge pass; bit kPendingFacet + i = facet i is in iff
+/// its other cell is (see classify()).
 using CellFlags = std::uint16_t;
+constexpr unsigned kPendingFacet = 10;
 
 // C_α's simplices from a pass over the cells and a pass over the edge candidates it found.
 //
@@ -284,6 +286,7 @@ void classify(const Dt& dt, double alpha_squared, std::size_t vertex_count, Simp
     }
     return -1;
   };
+  std::vector<typename Dt::Cell_handle> in_cells;
   const LengthFilter filter{4.0 * alpha_squared * (1.0 + kLengthMargin),
                             4.0 * alpha_squared * (1.0 - kLengthMargin)};
   // The edge {i, j} of cell c is short: half-length² ≤ α² (CGAL: compare != LARGER).
@@ -310,7 +313,10 @@ void classify(const Dt& dt, double alpha_squared, std::size_t vertex_count, Simp
     const bool c_in =
         c_infinite < 0 && long_mask == 0 &&
         radius(point(c, 0), point(c, 1), point(c, 2), point(c, 3), alpha_squared) != CGAL::LARGER;
-    if (c_in) lists.tetrahedra.push_back({info(c, 0), info(c, 1), info(c, 2), info(c, 3)});
+    if (c_in) {
+      lists.tetrahedra.push_back({info(c, 0), info(c, 1), info(c, 2), info(c, 3)});
+      in_cells.push_back(c);
+    }
     unsigned flags = 0;
     for (int i = 0; i < 4; ++i) {
       if (c_infinite >= 0 && c_infinite != i) continue;  // the facet has the infinite vertex
@@ -326,20 +332,19 @@ void classify(const Dt& dt, double alpha_squared, std::size_t vertex_count, Simp
                     radius(point(c, a), point(c, b), point(c, d), alpha_squared) == CGAL::LARGER)) {
         continue;
       }
-      const auto mirror = n->vertex(n->index(c));
       const auto in_ball = [&](const auto& vertex) {
         return vertex != infinite && strictly_in_diametral_sphere(side, point(c, a), point(c, b),
                                                                   point(c, d), vertex->point());
       };
-      // n is in iff its circumradius ≤ α: the same predicate its own visit applies.
-      const auto n_in = [&] {
-        return mirror != infinite && radius(point(c, a), point(c, b), point(c, d), mirror->point(),
-                                            alpha_squared) != CGAL::LARGER;
-      };
-      if (c_in || (!in_ball(c->vertex(i)) && !in_ball(mirror)) || n_in()) {
-        flags |= 1u << i;
-        lists.triangles.push_back({info(c, a), info(c, b), info(c, d)});
+      // Not Gabriel (attached), and c is out: the facet is in iff n is, which n's own visit
+      // decides — it may come before or after this one — so it waits (pending). c's own
+      // opposite vertex is tested first: when it is inside, n is never read.
+      if (!c_in && (in_ball(c->vertex(i)) || in_ball(n->vertex(n->index(c))))) {
+        flags |= 1u << (kPendingFacet + i);
+        continue;
       }
+      flags |= 1u << i;
+      lists.triangles.push_back({info(c, a), info(c, b), info(c, d)});
     }
     for (std::size_t e = 0; e < kTetEdgeEnds.size(); ++e) {
       const auto [i, j] = kTetEdgeEnds[e];
@@ -355,6 +360,21 @@ void classify(const Dt& dt, double alpha_squared, std::size_t vertex_count, Simp
     }
     c->info() = static_cast<CellFlags>(flags);
   });
+  // The pending facets of in-cells are in (every facet of an in-cell is): each was left by
+  // the smaller cell, which is out. Few cells are in (0.5 % at 10⁶ points): this pass costs
+  // nothing next to evaluating the neighbour's radius from every attached facet, as the
+  // first pass did before (7.4 M times at 10⁶ points).
+  for (const auto& n : in_cells) {
+    for (int i = 0; i < 4; ++i) {
+      const auto c = n->neighbor(i);
+      if (!(c < n)) continue;
+      const int j = c->index(n);
+      if ((c->info() & (1u << (kPendingFacet + j))) == 0) continue;
+      lists.triangles.push_back({info(c, Dt::vertex_triple_index(j, 0)),
+                                 info(c, Dt::vertex_triple_index(j, 1)),
+                                 info(c, Dt::vertex_triple_index(j, 2))});
+    }
+  }
   // Pass 2: the candidates. A candidate on no in-facet (the edges of in-facets come with the
   // closure) is in when Gabriel: no vertex of its link (the other vertices of its cells)
   // strictly inside its diametral sphere. Walking around it stops at the first smaller cell
@@ -381,7 +401,7 @@ void classify(const Dt& dt, double alpha_squared, std::size_t vertex_count, Simp
   std::array<std::pair<typename Dt::Cell_handle, std::size_t>, kWalksAhead> queue;
   std::size_t queued = 0;
   for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
-    const unsigned candidates = c->info() >> 4;
+    const unsigned candidates = (c->info() >> 4) & 0x3fu;
     if (candidates == 0) continue;
     for (std::size_t e = 0; e < kTetEdgeEnds.size(); ++e) {
       if ((candidates & (1u << e)) == 0) continue;
