@@ -29,7 +29,7 @@
 #include <isopeel/reference/peel_sequence.hpp>
 #include <isopeel/verify/errors.hpp>
 
-#include "edge_set.hpp"
+#include "triangle_edge_set.hpp"
 
 namespace isopeel::reference {
 namespace {

@@ -1,5 +1,5 @@
 #pragma once
-/// \file edge_set.hpp
+/// \file triangle_edge_set.hpp
 /// Private to alpha_complex.cpp: the edges of a set of triangles, indexed by their smaller
 /// vertex, which tells the edge pass that an edge lies on a triangle already in C_α.
 
