@@ -10,6 +10,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <isopeel/generators/catalog.hpp>
@@ -83,9 +84,11 @@ void add_demo_command(CLI::App& app, CommandContext& context) {
       const auto sample = generators::sample(*surface, sampler);
       const auto quality = generators::measure_sample(*surface, sample.points);
 
-      const auto k = reference::alpha_complex(sample.points);  // α = 6 × max NN (§5)
-      const auto result = reference::peel(k.complex, {}, sample.points);
-      const auto report = verify::topology(result.surface);
+      auto k = reference::alpha_complex(sample.points);  // α = 6 × max NN (§5)
+      const auto result = reference::peel(std::move(k.complex), {}, sample.points);
+      // The report of the orientation pass is topology(result.surface), from the same pass.
+      const auto oriented = verify::orient_consistently(result.surface);
+      const verify::TopologyReport& report = oriented.report;
       const auto mismatches = verify::compare_to_expectation(verify::to_json(report),
                                                              expected_topology(surface->truth()));
       const bool match = mismatches.empty() && result.stuck.empty();
@@ -93,7 +96,6 @@ void add_demo_command(CLI::App& app, CommandContext& context) {
 
       const auto dir = std::filesystem::path(*output_dir);
       verify::write_points(dir / (c.label + ".xyz"), sample.points);
-      const auto oriented = verify::orient_consistently(result.surface);
       verify::write_mesh(dir / (c.label + ".off"), sample.points, oriented.complex);
 
       std::cout << std::left << std::setw(22) << c.spec << std::setw(8) << sample.points.size()
