@@ -3,8 +3,9 @@
 /// `isopeel peel` (read, Delaunay, α-complex classification, complex, peel, orientation and
 /// topology report, write) and, on the same points, CGAL's Delaunay triangulation alone and
 /// CGAL's advancing-front surface reconstruction; each measured in its own forked process so
-/// that its peak RSS (getrusage ru_maxrss) is its own, all on one CPU, R times interleaved,
-/// medians printed. Prints a Markdown table.
+/// that its peak RSS (getrusage ru_maxrss) is its own, all on one CPU, R times interleaved;
+/// prints a Markdown table of the medians (times field by field; ratios as the median of the
+/// R per-round ratios).
 ///
 /// Usage: peel_bench [--cpu C | --parallel] [--repeat R] [N ...]   (default 10000 100000 1000000)
 /// Points: a Möbius band (radius 1, half-width 0.3), i.i.d. by area (rejection sampling) from
@@ -112,6 +113,12 @@ Measure in_child(Body body) {
   int status = 0;
   waitpid(pid, &status, 0);
   return m;
+}
+
+/// Median of values (upper median for an even count). \pre !values.empty()
+double median_of(std::vector<double> values) {
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
 }
 
 /// Field by field median of runs (upper median for an even count).
@@ -280,6 +287,15 @@ int main(int argc, char** argv) {
         m.counts[0] = static_cast<long>(facets.size());
       }));
     }
+    // Ratios per round, then their median: a round's three measurements run back to back,
+    // so a slow phase of the machine tends to slow both sides of a ratio.
+    std::vector<double> peel_over_delaunay, afsr_over_peel, rss_ratio;
+    for (std::size_t r = 0; r < peel_runs.size(); ++r) {
+      peel_over_delaunay.push_back(peel_runs[r].values[6] / delaunay_runs[r].values[0]);
+      afsr_over_peel.push_back(afsr_runs[r].values[0] / peel_runs[r].values[6]);
+      rss_ratio.push_back(static_cast<double>(peel_runs[r].peak_rss_kb) /
+                          static_cast<double>(delaunay_runs[r].peak_rss_kb));
+    }
     const Measure peel = median(peel_runs);
     const Measure delaunay = median(delaunay_runs);
     const Measure afsr = median(afsr_runs);
@@ -293,11 +309,10 @@ int main(int argc, char** argv) {
         "| %.0f MB | %.0f MB | %.2f× | %ld | %ld |\n",
         n, peel.values[0], peel.values[1], peel.values[2], peel.values[3], peel.values[4],
         peel.values[7], peel.values[5], total, total - peel.values[0] - peel.values[5],
-        delaunay.values[0], afsr.values[0], total / delaunay.values[0], afsr.values[0] / total,
-        static_cast<double>(peel.peak_rss_kb) / 1024.0,
-        static_cast<double>(delaunay.peak_rss_kb) / 1024.0,
-        static_cast<double>(peel.peak_rss_kb) / static_cast<double>(delaunay.peak_rss_kb),
-        peel.counts[0], peel.counts[1]);
+        delaunay.values[0], afsr.values[0], median_of(peel_over_delaunay),
+        median_of(afsr_over_peel), static_cast<double>(peel.peak_rss_kb) / 1024.0,
+        static_cast<double>(delaunay.peak_rss_kb) / 1024.0, median_of(rss_ratio), peel.counts[0],
+        peel.counts[1]);
     std::fflush(stdout);
   }
   return 0;
