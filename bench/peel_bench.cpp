@@ -39,6 +39,7 @@
 
 #include <isopeel/reference/alpha_complex.hpp>
 #include <isopeel/reference/peel.hpp>
+#include <isopeel/verify/allocator_policy.hpp>
 #include <isopeel/verify/mesh_writer.hpp>
 #include <isopeel/verify/orientation.hpp>
 #include <isopeel/verify/point_io.hpp>
@@ -138,6 +139,11 @@ Measure median(std::vector<Measure> runs) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // As `isopeel peel` (cli/src/main.cpp), and inherited by every measurement's process.
+  if (!isopeel::use_large_array_allocator_policy()) {
+    std::cerr << "peel_bench: the allocator policy is not in effect (not glibc, or a "
+                 "sanitizer's allocator); the figures are not those of isopeel peel\n";
+  }
   std::vector<std::size_t> sizes;
   unsigned long cpu = 0;
   unsigned long repeat = 3;

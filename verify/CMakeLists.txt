@@ -1,6 +1,7 @@
 # isopeel::verify — topology of triangle/polygon meshes on raw indices, mesh and point I/O.
 # Dependency rule: OpenMesh, Boost.Graph and nlohmann_json only; never isopeel::reference.
 isopeel_library(verify SOURCES
+  src/allocator_policy.cpp
   src/atomic_file.cpp
   src/classification.cpp
   src/complex_analysis.cpp

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <string>
 
+#include <isopeel/verify/allocator_policy.hpp>
 #include <isopeel/verify/errors.hpp>
 
 #include "commands.hpp"
@@ -73,6 +74,7 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  (void)isopeel::use_large_array_allocator_policy();  // a speed setting only
   try {
     return run(argc, argv);
   } catch (...) {
