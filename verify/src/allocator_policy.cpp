@@ -1,3 +1,5 @@
+#include <cstdlib>  // with glibc, defines __GLIBC__ (no header above this one did)
+
 #include <isopeel/verify/allocator_policy.hpp>
 
 #ifdef __GLIBC__
