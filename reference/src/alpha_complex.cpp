@@ -22,8 +22,8 @@
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_data_structure_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
+#include <CGAL/property_map.h>
 #include <CGAL/spatial_sort.h>
-#include <boost/property_map/property_map.hpp>
 
 #include <isopeel/reference/alpha_complex.hpp>
 #include <isopeel/reference/peel_sequence.hpp>
@@ -438,31 +438,24 @@ double largest_nearest_neighbour(const Dt& dt, std::size_t vertex_count) {
   return std::sqrt(*std::max_element(nearest.begin(), nearest.end()));
 }
 
-/// Vertex i of the input as a CGAL point, for spatial sorting indices (a readable
-/// property map: no copy of the points).
-struct InputPointMap {
-  using key_type = VertexId;
-  using value_type = CgalPoint;
-  using reference = CgalPoint;
-  using category = boost::readable_property_map_tag;
-  const std::vector<Point3>* points;
-  friend CgalPoint get(const InputPointMap& map, VertexId i) {
-    const Point3& p = (*map.points)[i];
-    return {p[0], p[1], p[2]};
-  }
-};
-
-/// Inserts P with vertex info = index, sequentially in CGAL's spatial order (what the range
-/// constructor does, without its copies of the points).
+/// Inserts P with vertex info = index, sequentially in CGAL's spatial order, as the range
+/// constructor does: the points themselves are sorted (with their indices), not indices into
+/// P, whose Hilbert sort reads the points at random (at 10⁶ points the Delaunay took 5 % longer
+/// than the range constructor's), and the insertion then reads them in order.
 void insert_points(SequentialDt& dt, const std::vector<Point3>& points) {
-  std::vector<VertexId> order(points.size());
-  std::iota(order.begin(), order.end(), VertexId{0});
-  const InputPointMap map{&points};
-  CGAL::spatial_sort(order.begin(), order.end(),
-                     CGAL::Spatial_sort_traits_adapter_3<Kernel, InputPointMap>(map));
+  using Indexed = std::pair<CgalPoint, VertexId>;
+  std::vector<Indexed> sorted;
+  sorted.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    sorted.emplace_back(CgalPoint(points[i][0], points[i][1], points[i][2]),
+                        static_cast<VertexId>(i));
+  }
+  CGAL::spatial_sort(
+      sorted.begin(), sorted.end(),
+      CGAL::Spatial_sort_traits_adapter_3<Kernel, CGAL::First_of_pair_property_map<Indexed>>());
   SequentialDt::Vertex_handle hint;
-  for (const VertexId i : order) {
-    hint = dt.insert(get(map, i), hint);
+  for (const auto& [p, i] : sorted) {
+    hint = dt.insert(p, hint);
     hint->info() = i;
   }
 }
