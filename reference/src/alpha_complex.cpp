@@ -254,11 +254,13 @@ void for_all_cells_prefetching_larger_neighbours(const Dt& dt, Body body) {
 }
 
 /// Cell info, set by classify()'s first pass for the passes after it: bit i (0..3) = facet i is
-/// in C_α and was decided from this cell (the smaller of its two cells); bit 4 + e = edge
-/// kTetEdgeEnds[e] is a candidate of the edge pass; bit kPendingFacet + i = facet i is in iff
-/// its other cell is (see classify()).
+/// in C_α and was decided from this cell (the smaller of its two cells); bit
+/// kCandidateEdge + e = edge kTetEdgeEnds[e] is a candidate of the edge pass; bit
+/// kPendingFacet + i = facet i is in iff its other cell is (see classify()).
 using CellFlags = std::uint16_t;
-constexpr unsigned kPendingFacet = 10;
+constexpr unsigned kCandidateEdge = 4;
+constexpr unsigned kPendingFacet = kCandidateEdge + kTetEdgeEnds.size();
+static_assert(kPendingFacet + 4 <= 8 * sizeof(CellFlags), "the flags must fit CellFlags");
 
 // C_α's simplices from a pass over the cells and a pass over the edge candidates it found.
 //
@@ -356,7 +358,7 @@ void classify(const Dt& dt, double alpha_squared, std::size_t vertex_count, Simp
       const auto vi = c->vertex(i);
       const auto vj = c->vertex(j);
       if (attached(vi, vj, c->vertex(k)) || attached(vi, vj, c->vertex(l))) continue;
-      flags |= 16u << e;
+      flags |= 1u << (kCandidateEdge + e);
     }
     c->info() = static_cast<CellFlags>(flags);
   });
@@ -401,7 +403,7 @@ void classify(const Dt& dt, double alpha_squared, std::size_t vertex_count, Simp
   std::array<std::pair<typename Dt::Cell_handle, std::size_t>, kWalksAhead> queue;
   std::size_t queued = 0;
   for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
-    const unsigned candidates = (c->info() >> 4) & 0x3fu;
+    const unsigned candidates = (c->info() >> kCandidateEdge) & ((1u << kTetEdgeEnds.size()) - 1);
     if (candidates == 0) continue;
     for (std::size_t e = 0; e < kTetEdgeEnds.size(); ++e) {
       if ((candidates & (1u << e)) == 0) continue;
