@@ -30,7 +30,6 @@ PolygonMesh read_polygon_mesh(const std::filesystem::path& path) {
   }
   const detail::FileBytes file = detail::read_whole_file(path);
   const std::string_view bytes = file.view();
-  if (bytes.empty()) throw InputError(source + ": empty file");
   return reader(source, bytes);
 }
 

@@ -92,7 +92,6 @@ std::vector<Point3> read_points(const std::filesystem::path& path) {
   }
   const detail::FileBytes file = detail::read_whole_file(path);
   const std::string_view bytes = file.view();
-  if (bytes.empty()) throw InputError(source + ": empty file");
   if (extension == ".xyz") return read_xyz(source, bytes);
   auto mesh =
       extension == ".ply" ? detail::read_ply(source, bytes) : detail::read_off(source, bytes);

@@ -16,6 +16,7 @@ FileBytes read_whole_file(const std::filesystem::path& path) {
   if (!in) throw InputError(path.string() + ": cannot open for reading");
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) throw InputError(path.string() + ": cannot read: " + ec.message());
+  if (size == 0) throw InputError(path.string() + ": empty file");
   FileBytes bytes(size);
   in.read(bytes.data(), static_cast<std::streamsize>(size));
   if (static_cast<std::size_t>(in.gcount()) != size) {

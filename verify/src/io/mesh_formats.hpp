@@ -29,7 +29,8 @@ class FileBytes {
   LargeArray<char> bytes_;
 };
 
-/// The whole file. \throws InputError when it cannot be opened or read.
+/// The whole file, never empty. \throws InputError "<path>: empty file" for a file of 0 bytes,
+/// and when it cannot be opened or read.
 [[nodiscard]] FileBytes read_whole_file(const std::filesystem::path& path);
 
 /// Throws InputError "<source>: line <line>: <what>".
