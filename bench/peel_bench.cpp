@@ -166,7 +166,7 @@ int main(int argc, char** argv) {
                    "  --cpu C    run every measurement on CPU C (default 0): the ratios compare\n"
                    "             runs on one core (on the shared VM the two cores differ by ~30%)\n"
                    "  --repeat R run the three measurements R times, interleaved, and print the\n"
-                   "             median of each column (default 3)\n"
+                   "             median of each time and of the per-round ratios (default 3)\n"
                    "  --parallel PEEL builds its Delaunay triangulation with TBB (isopeel peel\n"
                    "             --parallel) and 'Delaunay alone' is CGAL's parallel Delaunay, on\n"
                    "             all CPUs (not with --cpu); AFSR has no parallel mode\n"
