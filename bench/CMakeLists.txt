@@ -19,4 +19,5 @@ target_link_libraries(topology_bench PRIVATE isopeel::verify benchmark::benchmar
 include(CGAL_TBB_support)
 add_executable(peel_bench peel_bench.cpp)
 isopeel_target_defaults(peel_bench)
-target_link_libraries(peel_bench PRIVATE isopeel::reference CGAL::CGAL CGAL::TBB_support)
+target_link_libraries(peel_bench PRIVATE isopeel::reference isopeel_heap_policy CGAL::CGAL
+                                         CGAL::TBB_support)

@@ -39,10 +39,11 @@
 
 #include <isopeel/reference/alpha_complex.hpp>
 #include <isopeel/reference/peel.hpp>
-#include <isopeel/verify/allocator_policy.hpp>
 #include <isopeel/verify/mesh_writer.hpp>
 #include <isopeel/verify/orientation.hpp>
 #include <isopeel/verify/point_io.hpp>
+
+#include "heap_policy.hpp"
 
 namespace {
 

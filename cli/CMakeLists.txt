@@ -1,3 +1,8 @@
+# The glibc heap policy of the executables (`isopeel`, bench/peel_bench); libraries never set it.
+add_library(isopeel_heap_policy STATIC src/heap_policy/heap_policy.cpp)
+isopeel_target_defaults(isopeel_heap_policy)
+target_include_directories(isopeel_heap_policy PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/heap_policy)
+
 # The `isopeel` executable. A thin layer: parsing options and printing, the work is in the
 # libraries.
 add_executable(isopeel
@@ -25,5 +30,5 @@ add_executable(isopeel
 isopeel_target_defaults(isopeel)
 target_compile_definitions(isopeel PRIVATE ISOPEEL_VERSION="${PROJECT_VERSION}")
 target_link_libraries(isopeel PRIVATE isopeel::verify isopeel::generators isopeel::reference
-                                      CLI11::CLI11)
+                                      isopeel_heap_policy CLI11::CLI11)
 install(TARGETS isopeel RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,5 +1,6 @@
 # isopeel::generators — known surfaces with boundary, samplers, sample quality, RapidCheck
-# recipes. Dependency rule: no CGAL (Eigen and isopeel::verify's complex type only).
+# recipes. Dependency rule: no CGAL (isopeel::core, Eigen and isopeel::verify's complex type
+# only).
 isopeel_library(generators SOURCES
   src/surface.cpp
   src/chart_surface.cpp
@@ -14,7 +15,7 @@ isopeel_library(generators SOURCES
   src/sample_quality.cpp
   src/polygon_word.cpp
 )
-target_link_libraries(isopeel_generators PUBLIC isopeel::verify Eigen3::Eigen)
+target_link_libraries(isopeel_generators PUBLIC isopeel::core isopeel::verify Eigen3::Eigen)
 
 if(ISOPEEL_BUILD_TESTS)
   isopeel_gtest(generators_tests LABELS generators SOURCES

@@ -11,6 +11,7 @@
 #include <isopeel/reference/compatibility.hpp>
 #include <isopeel/reference/flatness.hpp>
 #include <isopeel/verify/homology.hpp>
+#include <isopeel/verify/output_comparison.hpp>
 
 #include "peel_support.hpp"
 
@@ -70,8 +71,8 @@ RC_GTEST_PROP(Proposition2, CompatibleCompleteSequencesGiveTopologicallyEqualOut
   RC_CLASSIFY(verdict.compatible, "compatible");
   RC_CLASSIFY(complete, "both complete");
   if (verdict.compatible && complete) {
-    const auto outputs = reference::compare_outputs(ka.alive_triangles(), kb.alive_triangles());
-    RC_ASSERT(outputs.relation != reference::OutputRelation::TopologicallyDifferent);
+    const auto outputs = verify::compare_outputs(ka.alive_triangles(), kb.alive_triangles());
+    RC_ASSERT(outputs.relation != verify::OutputRelation::TopologicallyDifferent);
   }
 }
 

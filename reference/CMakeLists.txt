@@ -6,7 +6,6 @@ isopeel_library(reference SOURCES
   src/dihedral_angle.cpp
   src/peel.cpp
   src/alpha_complex.cpp
-  src/surface_mesh.cpp
   src/advancing_front.cpp
   src/scale_space.cpp
   src/sequence_io.cpp
@@ -15,9 +14,6 @@ isopeel_library(reference SOURCES
   src/sequence_validation.cpp
   src/canonical_sequence.cpp
 )
-# OpenMesh 9's PropertyT<Vec3d>::push_back default-constructs an uninitialised VectorT, which
-# GCC 12 at -O1 (the asan preset) reports as maybe-uninitialized inside OpenMesh's headers.
-set_source_files_properties(src/surface_mesh.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 target_link_libraries(isopeel_reference PUBLIC isopeel::verify PRIVATE CGAL::CGAL CGAL::TBB_support)
 
 if(ISOPEEL_BUILD_TESTS)

@@ -30,7 +30,7 @@ target_include_directories(audit_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(audit_tests PRIVATE ISOPEEL_AUDIT_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/audit")
 add_dependencies(audit_tests isopeel)
 
-# The installed package works for a consumer (find_package(isopeel), three targets).
+# The installed package works for a consumer (find_package(isopeel), four targets).
 # A sanitized build installs sanitized static libraries, so the consumer links the runtimes.
 set(_consumer_link_flags "")
 if(ISOPEEL_SANITIZE)

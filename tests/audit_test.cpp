@@ -16,7 +16,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <isopeel/verify/errors.hpp>
+#include <isopeel/core/errors.hpp>
 
 #include "../cli/src/audit/audit_case.hpp"
 #include "../cli/src/audit/command_template.hpp"

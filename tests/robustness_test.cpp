@@ -27,7 +27,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <isopeel/verify/errors.hpp>
+#include <isopeel/core/errors.hpp>
 #include <isopeel/verify/mesh_reader.hpp>
 #include <isopeel/verify/point_io.hpp>
 

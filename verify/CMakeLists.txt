@@ -1,8 +1,7 @@
 # isopeel::verify — topology of triangle/polygon meshes on raw indices, mesh and point I/O.
-# Dependency rule: OpenMesh, Boost.Graph and nlohmann_json only; never isopeel::reference.
+# Dependency rule: isopeel::core, OpenMesh, Boost.Graph and nlohmann_json only; never
+# isopeel::reference.
 isopeel_library(verify SOURCES
-  src/allocator_policy.cpp
-  src/atomic_file.cpp
   src/classification.cpp
   src/complex_analysis.cpp
   src/topology.cpp
@@ -11,6 +10,8 @@ isopeel_library(verify SOURCES
   src/file_extension.cpp
   src/homology.cpp
   src/openmesh_interop.cpp
+  src/output_comparison.cpp
+  src/surface_mesh.cpp
   src/coincident_vertices.cpp
   src/polygon_mesh.cpp
   src/mesh_reader.cpp
@@ -23,13 +24,16 @@ isopeel_library(verify SOURCES
   src/mesh_writer.cpp
   src/point_io.cpp
 )
+# OpenMesh 9's PropertyT<Vec3d>::push_back default-constructs an uninitialised VectorT, which
+# GCC 12 at -O1 (the asan preset) reports as maybe-uninitialized inside OpenMesh's headers.
+set_source_files_properties(src/surface_mesh.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 # Private headers of the readers and writers (src/io/*.hpp, src/coincident_vertices.hpp).
 target_include_directories(isopeel_verify PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(isopeel_verify PUBLIC OpenMeshCore Boost::headers nlohmann_json::nlohmann_json)
+target_link_libraries(isopeel_verify PUBLIC isopeel::core OpenMeshCore Boost::headers
+                                            nlohmann_json::nlohmann_json)
 
 if(ISOPEEL_BUILD_TESTS)
   isopeel_gtest(verify_tests LABELS verify SOURCES
-    tests/atomic_file_test.cpp
     tests/classification_test.cpp
     tests/topology_test.cpp
     tests/orientation_test.cpp
@@ -37,6 +41,7 @@ if(ISOPEEL_BUILD_TESTS)
     tests/homology_test.cpp
     tests/openmesh_interop_test.cpp
     tests/invariance_test.cpp
+    tests/output_comparison_test.cpp
     LIBS isopeel::verify)
 endif()
 

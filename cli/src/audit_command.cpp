@@ -16,7 +16,7 @@
 
 #include <unistd.h>
 
-#include <isopeel/verify/errors.hpp>
+#include <isopeel/core/errors.hpp>
 
 #include "audit/audit_case.hpp"
 #include "audit/point_counts.hpp"

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
+#include <isopeel/core/errors.hpp>
 #include <isopeel/generators/catalog.hpp>
 #include <isopeel/generators/sample_quality.hpp>
-#include <isopeel/verify/errors.hpp>
 #include <isopeel/verify/point_io.hpp>
 
 #include "commands.hpp"

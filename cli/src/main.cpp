@@ -5,11 +5,11 @@
 #include <iostream>
 #include <string>
 
-#include <isopeel/verify/allocator_policy.hpp>
-#include <isopeel/verify/errors.hpp>
+#include <isopeel/core/errors.hpp>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "heap_policy.hpp"
 
 #ifndef ISOPEEL_VERSION
 #error "ISOPEEL_VERSION must be defined by the build"

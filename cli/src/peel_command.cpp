@@ -13,10 +13,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <isopeel/core/errors.hpp>
+#include <isopeel/core/hash.hpp>
 #include <isopeel/reference/alpha_complex.hpp>
 #include <isopeel/reference/peel.hpp>
 #include <isopeel/reference/sequence_io.hpp>
-#include <isopeel/verify/errors.hpp>
 #include <isopeel/verify/expectation.hpp>
 #include <isopeel/verify/file_extension.hpp>
 #include <isopeel/verify/mesh_writer.hpp>
@@ -151,7 +152,7 @@ int run_peel(const PeelArguments& args) {
   verify::write_mesh(args.output, points, to_write);
   if (!args.sequence.empty()) {
     result.sequence.point_count = points.size();
-    result.sequence.points_hash = reference::points_hash(points);
+    result.sequence.points_hash = isopeel::points_hash(points);
     result.sequence.alpha = k.alpha;
     reference::write_sequence(args.sequence, result.sequence);
   }

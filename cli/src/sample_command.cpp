@@ -11,10 +11,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <isopeel/core/errors.hpp>
 #include <isopeel/generators/catalog.hpp>
 #include <isopeel/generators/sample_quality.hpp>
 #include <isopeel/generators/sampler.hpp>
-#include <isopeel/verify/errors.hpp>
 #include <isopeel/verify/mesh_writer.hpp>
 #include <isopeel/verify/point_io.hpp>
 

@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <isopeel/core/errors.hpp>
+#include <isopeel/core/hash.hpp>
 #include <isopeel/generators/catalog.hpp>
 #include <isopeel/reference/alpha_complex.hpp>
 #include <isopeel/reference/canonical_sequence.hpp>
@@ -21,8 +23,8 @@
 #include <isopeel/reference/peel.hpp>
 #include <isopeel/reference/sequence_io.hpp>
 #include <isopeel/reference/sequence_validation.hpp>
-#include <isopeel/verify/errors.hpp>
 #include <isopeel/verify/mesh_reader.hpp>
+#include <isopeel/verify/output_comparison.hpp>
 #include <isopeel/verify/point_io.hpp>
 #include <isopeel/verify/topology.hpp>
 
@@ -213,11 +215,12 @@ int run_compat(const SequenceArguments& args, const CLI::App& cmd) {
   if (r.witnesses.size() > 20) text << "  ... " << r.witnesses.size() - 20 << " more\n";
   j["witnesses"] = witnesses;
   if (va.valid() && vb.valid()) {
-    const auto o = ref::compare_outputs(va.result.alive_triangles(), vb.result.alive_triangles());
-    j["outputs"] = {{"relation", ref::to_string(o.relation)},
+    const auto o =
+        verify::compare_outputs(va.result.alive_triangles(), vb.result.alive_triangles());
+    j["outputs"] = {{"relation", verify::to_string(o.relation)},
                     {"a", verify::to_json(o.a)},
                     {"b", verify::to_json(o.b)}};
-    text << "outputs: " << ref::to_string(o.relation) << " (A: " << o.a.classification
+    text << "outputs: " << verify::to_string(o.relation) << " (A: " << o.a.classification
          << ", B: " << o.b.classification << ")";
     if (!(va.removes_all_tetrahedra && vb.removes_all_tetrahedra)) {
       text << " — Proposition 2 needs both to remove all tetrahedra";
@@ -303,7 +306,7 @@ int run_canonical(const SequenceArguments& args, const CLI::App& cmd) {
   const auto v = ref::replay_sequence(k, canonical.sequence);
   ref::PeelSequence greedy = ref::peel(k, {ref::PeelOrder::TopDown, true}, l.points).sequence;
   greedy.point_count = l.points.size();
-  greedy.points_hash = ref::points_hash(l.points);
+  greedy.points_hash = isopeel::points_hash(l.points);
   greedy.alpha = l.complex.alpha;
   const auto r = ref::compare_sequences(canonical.sequence, greedy, "canonical", "top-down");
   const auto td = ref::top_down_steps(l.points, canonical.sequence, flatness_options(args));

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include <isopeel/verify/errors.hpp>
+#include <isopeel/core/errors.hpp>
 #include <isopeel/verify/expectation.hpp>
 #include <isopeel/verify/mesh_reader.hpp>
 #include <isopeel/verify/polygon_mesh.hpp>

@@ -10,27 +10,21 @@
 #include <numbers>
 #include <set>
 
+#include <isopeel/core/errors.hpp>
+#include <isopeel/core/number_format.hpp>
+#include <isopeel/core/vector3.hpp>
 #include <isopeel/generators/catalog.hpp>
 #include <isopeel/generators/chart_surface.hpp>
 #include <isopeel/generators/holed_chart_surface.hpp>
 #include <isopeel/generators/implicit_surface.hpp>
 #include <isopeel/generators/trimmed_surface.hpp>
-#include <isopeel/verify/errors.hpp>
-
-#include "vec3.hpp"
 
 namespace isopeel::generators {
 
-using namespace detail;
+using namespace vector3;
 using std::numbers::pi;
 
 namespace {
-
-std::string format_number(double x) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return std::string(buffer, result.ptr);
-}
 
 /// The key=value pairs of a spec, consumed by the factory; leftovers are errors.
 class SpecParameters {
@@ -64,10 +58,10 @@ class SpecParameters {
       }
     }
     if (!(x >= lo && x <= hi)) {
-      fail(key + " must be in [" + format_number(lo) + ", " + format_number(hi) + "], got " +
-           format_number(x));
+      fail(key + " must be in [" + format_shortest(lo) + ", " + format_shortest(hi) + "], got " +
+           format_shortest(x));
     }
-    canonical_.back().second = format_number(x);
+    canonical_.back().second = format_shortest(x);
     return x;
   }
 
@@ -301,12 +295,12 @@ std::unique_ptr<Surface> make_sphere_holes(SpecParameters& p) {
   const double a = p.real("angle", std::min(0.5, delta / 3.0), 0.01, pi / 2.0);
   if (!(2.0 * a < delta)) {
     p.fail("angle must be below half the smallest angle between hole centres (" +
-           format_number(delta / 2.0) + ")");
+           format_shortest(delta / 2.0) + ")");
   }
   TrimmedDefinition d;
   d.name = p.finish("sphere-holes");
   d.truth = connected_surface_truth(true, 0, h);
-  d.base = make_sphere_chart(radius, "sphere:radius=" + format_number(radius));
+  d.base = make_sphere_chart(radius, "sphere:radius=" + format_shortest(radius));
   for (const auto& v : dirs) d.holes.push_back({radius * v, 2.0 * radius * std::sin(a / 2.0)});
   d.exact_area = 4.0 * pi * radius * radius -
                  static_cast<double>(h) * 2.0 * pi * radius * radius * (1.0 - std::cos(a));
@@ -319,8 +313,8 @@ std::unique_ptr<Surface> torus_holes(long h, double major, double r, double hole
   TrimmedDefinition d;
   d.name = std::move(name);
   d.truth = connected_surface_truth(true, 1, h);
-  d.base = make_torus_chart(major, r,
-                            "torus:major=" + format_number(major) + ",minor=" + format_number(r));
+  d.base = make_torus_chart(
+      major, r, "torus:major=" + format_shortest(major) + ",minor=" + format_shortest(r));
   for (long j = 0; j < h; ++j) {
     const double u = 2.0 * pi * static_cast<double>(j) / static_cast<double>(h) + 0.1;
     d.holes.push_back({{(major + r) * std::cos(u), (major + r) * std::sin(u), 0.0}, hole_radius});

@@ -3,18 +3,19 @@
 #include <cmath>
 #include <limits>
 
+#include <isopeel/core/errors.hpp>
+#include <isopeel/core/vector3.hpp>
 #include <isopeel/generators/chart_surface.hpp>
 #include <isopeel/generators/nearest_neighbours.hpp>
 #include <isopeel/generators/random.hpp>
 #include <isopeel/generators/reach.hpp>
-#include <isopeel/verify/errors.hpp>
 
 #include "gauss_legendre.hpp"
-#include "vec3.hpp"
 
 namespace isopeel::generators {
 
 using namespace detail;
+using namespace vector3;
 
 namespace {
 constexpr std::size_t kGuessU = 96;

@@ -3,10 +3,13 @@
 #include <cstdint>
 #include <unordered_map>
 
+#include <isopeel/core/vector3.hpp>
+
 #include "clip_mesh.hpp"
-#include "vec3.hpp"
 
 namespace isopeel::generators::detail {
+
+using namespace isopeel::vector3;
 
 namespace {
 

@@ -5,18 +5,19 @@
 #include <numbers>
 #include <utility>
 
+#include <isopeel/core/errors.hpp>
+#include <isopeel/core/vector3.hpp>
 #include <isopeel/generators/holed_chart_surface.hpp>
 #include <isopeel/generators/nearest_neighbours.hpp>
 #include <isopeel/generators/reach.hpp>
-#include <isopeel/verify/errors.hpp>
 
 #include "clip_mesh.hpp"
 #include "gauss_legendre.hpp"
-#include "vec3.hpp"
 
 namespace isopeel::generators {
 
 using namespace detail;
+using namespace vector3;
 using std::numbers::pi;
 
 namespace {

@@ -3,18 +3,19 @@
 #include <cmath>
 #include <unordered_map>
 
+#include <isopeel/core/errors.hpp>
+#include <isopeel/core/vector3.hpp>
 #include <isopeel/generators/implicit_surface.hpp>
 #include <isopeel/generators/nearest_neighbours.hpp>
 #include <isopeel/generators/random.hpp>
 #include <isopeel/generators/reach.hpp>
-#include <isopeel/verify/errors.hpp>
 
 #include "mesh_area.hpp"
-#include "vec3.hpp"
 
 namespace isopeel::generators {
 
 using namespace detail;
+using namespace vector3;
 
 ImplicitSurface::ImplicitSurface(ImplicitDefinition definition) : def_(std::move(definition)) {
   sampling_mesh_ = reference_mesh(def_.sampling_resolution);

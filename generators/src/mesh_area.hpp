@@ -2,11 +2,12 @@
 /// \file mesh_area.hpp
 /// Sum of triangle areas of a reference mesh (internal helper).
 
+#include <isopeel/core/vector3.hpp>
 #include <isopeel/generators/surface.hpp>
 
-#include "vec3.hpp"
-
 namespace isopeel::generators::detail {
+
+using namespace isopeel::vector3;
 
 [[nodiscard]] inline double triangle_area(const Point3& a, const Point3& b, const Point3& c) {
   return 0.5 * norm(cross(b - a, c - a));

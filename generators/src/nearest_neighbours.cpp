@@ -3,14 +3,13 @@
 #include <cmath>
 #include <string>
 
+#include <isopeel/core/errors.hpp>
+#include <isopeel/core/vector3.hpp>
 #include <isopeel/generators/nearest_neighbours.hpp>
-#include <isopeel/verify/errors.hpp>
-
-#include "vec3.hpp"
 
 namespace isopeel::generators {
 
-using detail::distance;
+using vector3::distance;
 
 PointGrid::PointGrid(double cell_size) : cell_size_(cell_size) {
   if (!(cell_size > 0.0) || !std::isfinite(cell_size)) {

@@ -1,8 +1,8 @@
 /// \file polygon_word.cpp
 #include <numeric>
 
+#include <isopeel/core/errors.hpp>
 #include <isopeel/generators/polygon_word.hpp>
-#include <isopeel/verify/errors.hpp>
 
 namespace isopeel::generators {
 

@@ -5,14 +5,13 @@
 #include <map>
 #include <utility>
 
+#include <isopeel/core/vector3.hpp>
 #include <isopeel/generators/nearest_neighbours.hpp>
 #include <isopeel/generators/reach.hpp>
 
-#include "vec3.hpp"
-
 namespace isopeel::generators {
 
-using namespace detail;
+using namespace vector3;
 
 namespace {
 

@@ -2,12 +2,11 @@
 #include <algorithm>
 #include <limits>
 
+#include <isopeel/core/errors.hpp>
+#include <isopeel/core/vector3.hpp>
 #include <isopeel/generators/nearest_neighbours.hpp>
 #include <isopeel/generators/reach.hpp>
 #include <isopeel/generators/sample_quality.hpp>
-#include <isopeel/verify/errors.hpp>
-
-#include "vec3.hpp"
 
 namespace isopeel::generators {
 
@@ -37,7 +36,7 @@ SampleQuality measure_sample(const Surface& surface, const std::vector<Point3>& 
   for (std::size_t i = 0; i < q.evaluation_points; ++i) {
     const Point3 x = surface.random_point(engine).point;
     q.coverage_radius =
-        std::max(q.coverage_radius, detail::distance(x, grid.point(grid.nearest(x))));
+        std::max(q.coverage_radius, vector3::distance(x, grid.point(grid.nearest(x))));
   }
   q.epsilon = q.coverage_radius / q.rho;
   if (options.estimate_reach) {

@@ -2,16 +2,15 @@
 #include <cmath>
 #include <numbers>
 
+#include <isopeel/core/errors.hpp>
+#include <isopeel/core/vector3.hpp>
 #include <isopeel/generators/nearest_neighbours.hpp>
 #include <isopeel/generators/random.hpp>
 #include <isopeel/generators/sampler.hpp>
-#include <isopeel/verify/errors.hpp>
-
-#include "vec3.hpp"
 
 namespace isopeel::generators {
 
-using namespace detail;
+using namespace vector3;
 
 std::string to_string(SamplerKind kind) {
   switch (kind) {

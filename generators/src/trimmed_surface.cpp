@@ -2,17 +2,18 @@
 #include <algorithm>
 #include <cmath>
 
+#include <isopeel/core/errors.hpp>
+#include <isopeel/core/vector3.hpp>
 #include <isopeel/generators/reach.hpp>
 #include <isopeel/generators/trimmed_surface.hpp>
-#include <isopeel/verify/errors.hpp>
 
 #include "clip_mesh.hpp"
 #include "mesh_area.hpp"
-#include "vec3.hpp"
 
 namespace isopeel::generators {
 
 using namespace detail;
+using namespace vector3;
 
 TrimmedSurface::TrimmedSurface(TrimmedDefinition definition) : def_(std::move(definition)) {
   if (!def_.base) throw InputError(def_.name + ": no base surface");

@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <isopeel/core/errors.hpp>
 #include <isopeel/generators/catalog.hpp>
-#include <isopeel/verify/errors.hpp>
 #include <isopeel/verify/topology.hpp>
 
 namespace isopeel::generators {

@@ -6,11 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <isopeel/core/errors.hpp>
 #include <isopeel/generators/catalog.hpp>
 #include <isopeel/generators/nearest_neighbours.hpp>
 #include <isopeel/generators/sample_quality.hpp>
 #include <isopeel/generators/sampler.hpp>
-#include <isopeel/verify/errors.hpp>
 
 namespace isopeel::generators {
 namespace {

@@ -25,9 +25,9 @@
 #include <CGAL/property_map.h>
 #include <CGAL/spatial_sort.h>
 
+#include <isopeel/core/errors.hpp>
 #include <isopeel/reference/alpha_complex.hpp>
 #include <isopeel/reference/peel_sequence.hpp>
-#include <isopeel/verify/errors.hpp>
 
 #include "triangle_edge_set.hpp"
 

@@ -8,15 +8,16 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include <isopeel/core/hash.hpp>
+#include <isopeel/core/vector3.hpp>
 #include <isopeel/reference/canonical_sequence.hpp>
 #include <isopeel/reference/dihedral_angle.hpp>
 #include <isopeel/reference/sequence_io.hpp>
-#include <isopeel/verify/vector3.hpp>
 
 namespace isopeel::reference {
 namespace {
 
-using namespace verify::vector3;
+using namespace vector3;
 
 // Points bucketed in a uniform grid of cell `h`: the points within h of q are in the 27
 // cells around q's cell.

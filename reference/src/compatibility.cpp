@@ -3,11 +3,9 @@
 
 #include <algorithm>
 #include <map>
-#include <set>
-#include <tuple>
 
+#include <isopeel/core/errors.hpp>
 #include <isopeel/reference/compatibility.hpp>
-#include <isopeel/verify/errors.hpp>
 
 namespace isopeel::reference {
 namespace {
@@ -67,57 +65,6 @@ CompatibilityReport compare_sequences(const PeelSequence& a, const PeelSequence&
   }
   r.compatible = r.witnesses.empty();
   return r;
-}
-
-bool same_topology(const verify::TopologyReport& a, const verify::TopologyReport& b) {
-  auto invariants = [](const verify::ComponentTopology& c) {
-    return std::make_tuple(c.euler_characteristic, c.boundary_loops, c.boundary_cycles,
-                           c.orientable, c.manifold, c.non_manifold_edges, c.non_manifold_vertices,
-                           c.genus, c.crosscaps, c.classification);
-  };
-  if (invariants(a) != invariants(b) || a.components != b.components ||
-      a.per_component.size() != b.per_component.size()) {
-    return false;
-  }
-  for (std::size_t i = 0; i < a.per_component.size(); ++i) {
-    if (invariants(a.per_component[i]) != invariants(b.per_component[i])) return false;
-  }
-  return true;
-}
-
-OutputComparison compare_outputs(const verify::TriangleComplex& a,
-                                 const verify::TriangleComplex& b) {
-  OutputComparison c;
-  c.a = verify::topology(a);
-  c.b = verify::topology(b);
-  auto triples = [](const verify::TriangleComplex& k) {
-    std::set<std::array<verify::VertexId, 3>> s;
-    for (auto t : k.triangles) {
-      std::sort(t.begin(), t.end());
-      s.insert(t);
-    }
-    return s;
-  };
-  if (triples(a) == triples(b)) {
-    c.relation = OutputRelation::Identical;
-  } else if (same_topology(c.a, c.b)) {
-    c.relation = OutputRelation::TopologicallyEqual;
-  } else {
-    c.relation = OutputRelation::TopologicallyDifferent;
-  }
-  return c;
-}
-
-const char* to_string(OutputRelation relation) {
-  switch (relation) {
-    case OutputRelation::Identical:
-      return "identical";
-    case OutputRelation::TopologicallyEqual:
-      return "topologically equal";
-    case OutputRelation::TopologicallyDifferent:
-      return "topologically different";
-  }
-  return "topologically different";
 }
 
 }  // namespace isopeel::reference

@@ -2,11 +2,11 @@
 
 #include <cmath>
 
+#include <isopeel/core/vector3.hpp>
 #include <isopeel/reference/dihedral_angle.hpp>
-#include <isopeel/verify/vector3.hpp>
 
 namespace isopeel::reference {
-using namespace verify::vector3;
+using namespace vector3;
 
 double dihedral_angle(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
   const Point3 axis = b - a;

@@ -3,13 +3,13 @@
 
 #include <cmath>
 
+#include <isopeel/core/vector3.hpp>
 #include <isopeel/reference/flatness.hpp>
-#include <isopeel/verify/vector3.hpp>
 
 namespace isopeel::reference {
 namespace {
 
-using namespace verify::vector3;
+using namespace vector3;
 
 // Whether p projects orthogonally into the interior of triangle abc (barycentric coordinates
 // of the projection all > 0, computed from signed areas against the triangle's normal).

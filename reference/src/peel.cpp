@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <string>
 
+#include <isopeel/core/errors.hpp>
 #include <isopeel/reference/dihedral_angle.hpp>
 #include <isopeel/reference/peel.hpp>
-#include <isopeel/verify/errors.hpp>
 
 namespace isopeel::reference {
 namespace {

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <isopeel/core/errors.hpp>
 #include <isopeel/verify/complex.hpp>
-#include <isopeel/verify/errors.hpp>
 
 namespace isopeel::reference::detail {
 

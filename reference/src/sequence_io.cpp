@@ -1,7 +1,6 @@
 /// \file sequence_io.cpp
 /// Writer and strict parser of the peel-sequence file (see sequence_io.hpp).
 
-#include <bit>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -12,24 +11,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include <isopeel/core/atomic_file.hpp>
+#include <isopeel/core/errors.hpp>
+#include <isopeel/core/hash.hpp>
+#include <isopeel/core/text_file.hpp>
 #include <isopeel/reference/sequence_io.hpp>
-#include <isopeel/verify/atomic_file.hpp>
-#include <isopeel/verify/errors.hpp>
 
 namespace isopeel::reference {
 namespace {
 
 using Json = nlohmann::json;
-
-constexpr std::uint64_t kFnvOffset = 14695981039346656037ULL;
-constexpr std::uint64_t kFnvPrime = 1099511628211ULL;
-
-void fnv_bytes(std::uint64_t& h, std::uint64_t word) {
-  for (int i = 0; i < 8; ++i) {  // little-endian byte order, independent of the host
-    h ^= (word >> (8 * i)) & 0xffU;
-    h *= kFnvPrime;
-  }
-}
 
 std::string ids_text(const auto& ids) {
   std::string s = "[";
@@ -106,19 +97,6 @@ void check_step_for_writing(const PeelStep& step, std::size_t index) {
 }
 
 }  // namespace
-
-std::string points_hash(const std::vector<Point3>& points) {
-  std::uint64_t h = kFnvOffset;
-  fnv_bytes(h, static_cast<std::uint64_t>(points.size()));
-  for (const auto& p : points) {
-    for (const double c : p) fnv_bytes(h, std::bit_cast<std::uint64_t>(c));
-  }
-  static constexpr char kHex[] = "0123456789abcdef";
-  std::string digits(16, '0');
-  for (int i = 0; i < 16; ++i)
-    digits[static_cast<std::size_t>(15 - i)] = kHex[(h >> (4 * i)) & 0xfU];
-  return "fnv1a64:" + digits;
-}
 
 std::string format_sequence(const PeelSequence& sequence) {
   if (!std::isfinite(sequence.alpha) || sequence.alpha <= 0.0) {
@@ -222,12 +200,7 @@ PeelSequence parse_sequence(std::string_view text, const std::string& source) {
 }
 
 PeelSequence read_sequence(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open the sequence file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path.string() + ": cannot read the sequence file");
-  return parse_sequence(text.str(), path.string());
+  return parse_sequence(read_text_file(path, "the sequence file"), path.string());
 }
 
 void check_sequence_points(const PeelSequence& sequence, const std::vector<Point3>& points,

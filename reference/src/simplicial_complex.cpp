@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <isopeel/core/errors.hpp>
 #include <isopeel/reference/simplicial_complex.hpp>
-#include <isopeel/verify/errors.hpp>
 
 namespace isopeel::reference {
 namespace {

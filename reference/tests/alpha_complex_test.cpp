@@ -19,8 +19,8 @@
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 #include <gtest/gtest.h>
 
+#include <isopeel/core/errors.hpp>
 #include <isopeel/reference/alpha_complex.hpp>
-#include <isopeel/verify/errors.hpp>
 
 namespace isopeel::reference {
 namespace {

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <isopeel/core/hash.hpp>
 #include <isopeel/generators/catalog.hpp>
 #include <isopeel/generators/sample_quality.hpp>
 #include <isopeel/generators/sampler.hpp>
@@ -22,6 +23,7 @@
 #include <isopeel/reference/peel.hpp>
 #include <isopeel/reference/sequence_io.hpp>
 #include <isopeel/reference/sequence_validation.hpp>
+#include <isopeel/verify/output_comparison.hpp>
 
 namespace isopeel::reference {
 namespace {
@@ -172,7 +174,7 @@ void check_sampled_surface(const SampledCase& c) {
   EXPECT_TRUE(compat.compatible);
   EXPECT_EQ(compat.peeled_by_both, tets.size());
   const auto outputs = compare_outputs(g.result.alive_triangles(), v.result.alive_triangles());
-  EXPECT_NE(outputs.relation, OutputRelation::TopologicallyDifferent);
+  EXPECT_NE(outputs.relation, verify::OutputRelation::TopologicallyDifferent);
 }
 
 // The catalogue's "annulus" is planar (no α-complex: coplanar points); the cylinder is an

@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <isopeel/core/errors.hpp>
 #include <isopeel/reference/compatibility.hpp>
-#include <isopeel/verify/errors.hpp>
 
 namespace isopeel::reference {
 namespace {

@@ -22,7 +22,7 @@
 #include <isopeel/generators/sampler.hpp>
 #include <isopeel/reference/alpha_complex.hpp>
 #include <isopeel/reference/peel.hpp>
-#include <isopeel/reference/surface_mesh.hpp>
+#include <isopeel/verify/surface_mesh.hpp>
 #include <isopeel/verify/topology.hpp>
 
 namespace isopeel::reference {

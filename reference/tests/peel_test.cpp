@@ -8,9 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <isopeel/core/errors.hpp>
 #include <isopeel/reference/dihedral_angle.hpp>
 #include <isopeel/reference/peel.hpp>
-#include <isopeel/verify/errors.hpp>
 
 namespace isopeel::reference {
 namespace {

@@ -9,9 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <isopeel/core/errors.hpp>
 #include <isopeel/reference/advancing_front.hpp>
 #include <isopeel/reference/scale_space.hpp>
-#include <isopeel/verify/errors.hpp>
 #include <isopeel/verify/topology.hpp>
 
 namespace {

@@ -10,6 +10,7 @@
 
 #include <isopeel/reference/compatibility.hpp>
 #include <isopeel/reference/sequence_validation.hpp>
+#include <isopeel/verify/output_comparison.hpp>
 
 namespace isopeel::reference {
 namespace {
@@ -71,7 +72,7 @@ TEST(SequenceValidation, FigureOneCompatibleOutputsAreTopologicallyEqual) {
   EXPECT_EQ(triples(b.result.alive_triangles()),
             (std::set<TriangleKey>{{0, 2, 3}, {1, 2, 3}, {1, 2, 4}}));
   const auto c = compare_outputs(a.result.alive_triangles(), b.result.alive_triangles());
-  EXPECT_EQ(c.relation, OutputRelation::TopologicallyEqual);
+  EXPECT_EQ(c.relation, verify::OutputRelation::TopologicallyEqual);
   EXPECT_EQ(c.a.classification, "disk");
 }
 
@@ -87,13 +88,13 @@ TEST(SequenceValidation, SingleTetOppositeAndAdjacentEdges) {
   ASSERT_TRUE(a.removes_all_tetrahedra && b.removes_all_tetrahedra && c.removes_all_tetrahedra);
   EXPECT_EQ(triples(a.result.alive_triangles()), (std::set<TriangleKey>{{0, 2, 3}, {1, 2, 3}}));
   const auto opposite = compare_outputs(a.result.alive_triangles(), b.result.alive_triangles());
-  EXPECT_EQ(opposite.relation, OutputRelation::TopologicallyEqual);  // Prop 2, k = 1
+  EXPECT_EQ(opposite.relation, verify::OutputRelation::TopologicallyEqual);  // Prop 2, k = 1
   EXPECT_TRUE(compare_sequences(sequence({{t, {0, 1}}}), sequence({{t, {2, 3}}})).compatible);
   // Adjacent edges: incompatible by definition; the outputs are still both disks here —
   // Proposition 2 gives isotopy for compatible sequences, it does not say the converse.
   EXPECT_FALSE(compare_sequences(sequence({{t, {0, 1}}}), sequence({{t, {0, 2}}})).compatible);
   EXPECT_EQ(compare_outputs(a.result.alive_triangles(), c.result.alive_triangles()).relation,
-            OutputRelation::TopologicallyEqual);
+            verify::OutputRelation::TopologicallyEqual);
 }
 
 TEST(SequenceValidation, TamperedStepsAreCaughtAtTheRightStep) {
@@ -135,15 +136,6 @@ TEST(SequenceValidation, TamperedStepsAreCaughtAtTheRightStep) {
     EXPECT_TRUE(v.valid());
     EXPECT_FALSE(v.removes_all_tetrahedra);
   }
-}
-
-TEST(SequenceValidation, OutputRelations) {
-  verify::TriangleComplex one{6, {{0, 1, 2}}};
-  verify::TriangleComplex one_reordered{6, {{2, 0, 1}}};
-  verify::TriangleComplex two{6, {{0, 1, 2}, {3, 4, 5}}};
-  EXPECT_EQ(compare_outputs(one, one_reordered).relation, OutputRelation::Identical);
-  // One disk vs two disjoint disks: 1 vs 2 components (and χ 1 vs 2).
-  EXPECT_EQ(compare_outputs(one, two).relation, OutputRelation::TopologicallyDifferent);
 }
 
 TEST(SequenceValidation, ResultComparedWithAMeshByCoordinates) {

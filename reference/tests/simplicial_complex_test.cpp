@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <isopeel/core/errors.hpp>
 #include <isopeel/reference/simplicial_complex.hpp>
-#include <isopeel/verify/errors.hpp>
 
 namespace isopeel::reference {
 namespace {

@@ -9,11 +9,11 @@
 #include <fstream>
 #include <string>
 
-#include <isopeel/verify/errors.hpp>
+#include <unistd.h>
+
+#include <isopeel/core/errors.hpp>
 #include <isopeel/verify/mesh_reader.hpp>
 #include <isopeel/verify/point_io.hpp>
-
-#include <unistd.h>
 
 #ifndef ISOPEEL_FUZZ_EXTENSION
 #error "ISOPEEL_FUZZ_EXTENSION must be set by the build (e.g. \".off\")"

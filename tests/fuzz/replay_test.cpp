@@ -16,8 +16,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <isopeel/core/errors.hpp>
 #include <isopeel/reference/sequence_io.hpp>
-#include <isopeel/verify/errors.hpp>
 #include <isopeel/verify/mesh_reader.hpp>
 #include <isopeel/verify/point_io.hpp>
 #include <isopeel/verify/polygon_mesh.hpp>

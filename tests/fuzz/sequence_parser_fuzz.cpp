@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include <isopeel/core/errors.hpp>
 #include <isopeel/reference/sequence_io.hpp>
-#include <isopeel/verify/errors.hpp>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

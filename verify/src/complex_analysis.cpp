@@ -9,8 +9,8 @@
 #include <string>
 #include <tuple>
 
+#include <isopeel/core/errors.hpp>
 #include <isopeel/verify/classification.hpp>
-#include <isopeel/verify/errors.hpp>
 
 #include "large_array.hpp"
 #include "union_find.hpp"

@@ -4,11 +4,10 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <fstream>
 #include <functional>
-#include <sstream>
 
-#include <isopeel/verify/errors.hpp>
+#include <isopeel/core/errors.hpp>
+#include <isopeel/core/text_file.hpp>
 #include <isopeel/verify/expectation.hpp>
 
 namespace isopeel::verify {
@@ -148,11 +147,7 @@ std::optional<nlohmann::json> read_expectation(const std::string& inline_json,
                                                const std::string& path) {
   if (!inline_json.empty()) return parse_expectation(inline_json, "--expect");
   if (path.empty()) return std::nullopt;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the expectation file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_expectation(text.str(), path);
+  return parse_expectation(read_text_file(path, "the expectation file"), path);
 }
 
 }  // namespace isopeel::verify

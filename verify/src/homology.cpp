@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include <isopeel/verify/errors.hpp>
+#include <isopeel/core/errors.hpp>
 #include <isopeel/verify/homology.hpp>
 
 namespace isopeel::verify {

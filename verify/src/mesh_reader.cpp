@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include <isopeel/verify/errors.hpp>
+#include <isopeel/core/errors.hpp>
 #include <isopeel/verify/file_extension.hpp>
 #include <isopeel/verify/mesh_reader.hpp>
 

@@ -2,8 +2,8 @@
 #include <cstdint>
 #include <string>
 
-#include <isopeel/verify/atomic_file.hpp>
-#include <isopeel/verify/errors.hpp>
+#include <isopeel/core/atomic_file.hpp>
+#include <isopeel/core/errors.hpp>
 #include <isopeel/verify/file_extension.hpp>
 #include <isopeel/verify/mesh_writer.hpp>
 

@@ -1,6 +1,6 @@
 #include <string>
 
-#include <isopeel/verify/errors.hpp>
+#include <isopeel/core/errors.hpp>
 #include <isopeel/verify/polygon_mesh.hpp>
 
 #include "coincident_vertices.hpp"

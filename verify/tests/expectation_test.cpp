@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include <isopeel/verify/errors.hpp>
+#include <isopeel/core/errors.hpp>
 #include <isopeel/verify/expectation.hpp>
 #include <isopeel/verify/topology.hpp>
 

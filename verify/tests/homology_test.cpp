@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include <isopeel/verify/errors.hpp>
+#include <isopeel/core/errors.hpp>
 #include <isopeel/verify/homology.hpp>
 #include <isopeel/verify/topology.hpp>
 

@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include <isopeel/verify/errors.hpp>
+#include <isopeel/core/errors.hpp>
 #include <isopeel/verify/mesh_reader.hpp>
 #include <isopeel/verify/topology.hpp>
 

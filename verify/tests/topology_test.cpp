@@ -14,7 +14,7 @@
 #include <boost/graph/connected_components.hpp>
 #include <gtest/gtest.h>
 
-#include <isopeel/verify/errors.hpp>
+#include <isopeel/core/errors.hpp>
 #include <isopeel/verify/topology.hpp>
 
 #include "surface_builders.hpp"

@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include <isopeel/verify/errors.hpp>
+#include <isopeel/core/errors.hpp>
 
 #include "point_counts.hpp"
 

@@ -2,7 +2,7 @@
 #include <array>
 #include <utility>
 
-#include <isopeel/verify/errors.hpp>
+#include <isopeel/core/errors.hpp>
 
 namespace isopeel::cli::audit {
 

@@ -1,7 +1,7 @@
 #include "command_template.hpp"
 #include <cctype>
 
-#include <isopeel/verify/errors.hpp>
+#include <isopeel/core/errors.hpp>
 
 namespace isopeel::cli::audit {
 

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <string>
 
-#include <isopeel/verify/errors.hpp>
+#include <isopeel/core/errors.hpp>
 #include <isopeel/verify/mesh_reader.hpp>
 #include <isopeel/verify/point_io.hpp>
 #include <isopeel/verify/polygon_mesh.hpp>

@@ -2,7 +2,7 @@
 #include <cmath>
 #include <string>
 
-#include <isopeel/verify/errors.hpp>
+#include <isopeel/core/errors.hpp>
 
 namespace isopeel::cli::audit {
 

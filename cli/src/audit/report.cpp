@@ -10,8 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include <isopeel/verify/atomic_file.hpp>
-#include <isopeel/verify/errors.hpp>
+#include <isopeel/core/atomic_file.hpp>
+#include <isopeel/core/errors.hpp>
 
 namespace isopeel::cli::audit {
 

@@ -2,9 +2,9 @@
 #include <cmath>
 #include <string>
 
+#include <isopeel/core/errors.hpp>
 #include <isopeel/generators/catalog.hpp>
 #include <isopeel/generators/sampler.hpp>
-#include <isopeel/verify/errors.hpp>
 
 #include "verdict.hpp"
 

@@ -1,6 +1,6 @@
 #include "verdict.hpp"
 
-#include <isopeel/verify/errors.hpp>
+#include <isopeel/core/errors.hpp>
 
 namespace isopeel::cli::audit {
 

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <system_error>
 
-#include <isopeel/verify/errors.hpp>
+#include <isopeel/core/errors.hpp>
 
 namespace isopeel::verify::detail {
 

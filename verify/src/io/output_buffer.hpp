@@ -1,7 +1,7 @@
 #pragma once
 /// \file output_buffer.hpp
 /// Private: a buffered binary output file for the writers, with max_digits10 number
-/// formatting by std::to_chars (no allocation per number).
+/// formatting (isopeel/core/number_format.hpp, no allocation per number).
 
 #include <bit>
 #include <charconv>
@@ -9,11 +9,11 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <string>
 #include <string_view>
 
-#include <isopeel/verify/errors.hpp>
+#include <isopeel/core/errors.hpp>
+#include <isopeel/core/number_format.hpp>
 
 namespace isopeel::verify::detail {
 
@@ -34,11 +34,8 @@ class OutputBuffer {
 
   /// `value` with 17 significant digits (max_digits10): parses back to the same double.
   void number(double value) {
-    char digits[32];
-    const auto result =
-        std::to_chars(digits, digits + sizeof(digits), value, std::chars_format::general,
-                      std::numeric_limits<double>::max_digits10);
-    text(std::string_view(digits, static_cast<std::size_t>(result.ptr - digits)));
+    NumberBuffer digits;
+    text(format_max_digits(value, digits));
   }
   void number(std::uint64_t value) {
     char digits[24];

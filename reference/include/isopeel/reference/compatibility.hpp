@@ -3,7 +3,8 @@
 /// Compatibility of two peel sequences (paper §2.2): sequences {e_i}, {g_i} peeling the same
 /// complex K are compatible iff for every tetrahedron σ peeled by both, at e in one and g in
 /// the other, e = g or e and g are vertex-disjoint (opposite edges of σ). Proposition 2: two
-/// compatible sequences that both remove all tets of K give isotopic 2-complexes.
+/// compatible sequences that both remove all tets of K give isotopic 2-complexes (compare the
+/// outputs with verify::compare_outputs, isopeel/verify/output_comparison.hpp).
 
 #include <cstddef>
 #include <string>
@@ -11,7 +12,6 @@
 
 #include <isopeel/reference/peel_sequence.hpp>
 #include <isopeel/verify/complex.hpp>
-#include <isopeel/verify/topology.hpp>
 
 namespace isopeel::reference {
 
@@ -48,35 +48,5 @@ struct CompatibilityReport {
 [[nodiscard]] CompatibilityReport compare_sequences(const PeelSequence& a, const PeelSequence& b,
                                                     const std::string& name_a = "sequence A",
                                                     const std::string& name_b = "sequence B");
-
-/// How two output 2-complexes relate (the check that goes with Proposition 2).
-enum class OutputRelation {
-  Identical,               ///< the same set of triangles (sorted vertex triples)
-  TopologicallyEqual,      ///< different triangles, same_topology() of their reports
-  TopologicallyDifferent,  ///< the reports differ in an invariant
-};
-
-/// Whether two topology reports agree on every topological invariant verify computes: χ,
-/// components, boundary loops and cycles, orientable, manifold, non-manifold edge and vertex
-/// counts, genus, crosscaps, classification, and per component (in verify's canonical order)
-/// χ, boundary loops, orientability, manifoldness and classification. Sizes (V, E, F) and
-/// input defects are not compared. Equal invariants are necessary for isotopy, not
-/// sufficient (the embedding is not checked; docs/sequences.md).
-[[nodiscard]] bool same_topology(const verify::TopologyReport& a, const verify::TopologyReport& b);
-
-/// The two outputs' topology reports and their relation.
-struct OutputComparison {
-  OutputRelation relation = OutputRelation::TopologicallyDifferent;
-  verify::TopologyReport a;
-  verify::TopologyReport b;
-};
-
-/// Compares two output 2-complexes on the same vertex ids (e.g. the results of replaying
-/// two sequences on K). Complexity: that of verify::topology plus O(F log F).
-[[nodiscard]] OutputComparison compare_outputs(const verify::TriangleComplex& a,
-                                               const verify::TriangleComplex& b);
-
-/// "identical", "topologically equal", "topologically different".
-[[nodiscard]] const char* to_string(OutputRelation relation);
 
 }  // namespace isopeel::reference

@@ -38,7 +38,7 @@ struct PeelStep {
 /// for sequences made elsewhere ("canonical", "hand-made", ...).
 struct PeelSequence {
   std::size_t point_count = 0;  ///< |P|: every vertex id is < point_count
-  std::string points_hash;      ///< points_hash(P) (sequence_io.hpp); empty = not recorded
+  std::string points_hash;      ///< points_hash(P) (isopeel/core/hash.hpp); empty = not recorded
   double alpha = 0.0;           ///< the α of C_α(P) the sequence peels; > 0, finite
   std::string order;            ///< how it was made: "top-down", "any", "bottom-up", "canonical"
   std::vector<PeelStep> steps;  ///< the peels, in order

@@ -27,13 +27,6 @@ inline constexpr std::string_view kSequenceFormat = "isopeel-peel-sequence";
 /// The only `version` this parser reads.
 inline constexpr int kSequenceVersion = 1;
 
-/// 64-bit FNV-1a hash of the points' bytes: the count as a little-endian uint64, then each
-/// coordinate x, y, z of each point in order as the little-endian bytes of its IEEE-754
-/// binary64 representation (so −0.0 and 0.0 differ; NaN payloads are hashed as they are).
-/// Returned as "fnv1a64:" followed by 16 lower-case hex digits. Not cryptographic: it
-/// detects a sequence used with other points, not tampering. Complexity: O(|P|).
-[[nodiscard]] std::string points_hash(const std::vector<Point3>& points);
-
 /// The sequence file's text (JSON, one step per line, trailing newline).
 /// \pre sequence.alpha finite and > 0; every step's tet sorted with distinct ids and its edge
 /// sorted and an edge of the tet (checked: violations throw std::invalid_argument, a bug in

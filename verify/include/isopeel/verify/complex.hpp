@@ -7,12 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace isopeel {
-
-/// A point of R³. Coordinates live beside complexes, never inside them.
-using Point3 = std::array<double, 3>;
-
-}  // namespace isopeel
+#include <isopeel/core/point3.hpp>
 
 namespace isopeel::verify {
 

@@ -3,14 +3,14 @@
 /// Vector algebra on Point3 (a std::array<double, 3> used as a vector of R³), shared by the
 /// verify, generators and reference libraries. The operators live in their own namespace
 /// (ADL cannot find them for std::array): bring them in with
-/// `using namespace isopeel::verify::vector3;` inside an implementation file's namespace.
+/// `using namespace isopeel::vector3;` inside an implementation file's namespace.
 /// Plain double arithmetic, no predicates: exact decisions use CGAL's kernel instead.
 
 #include <cmath>
 
-#include <isopeel/verify/complex.hpp>
+#include <isopeel/core/point3.hpp>
 
-namespace isopeel::verify::vector3 {
+namespace isopeel::vector3 {
 
 inline Point3 operator+(const Point3& a, const Point3& b) {
   return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
@@ -40,4 +40,4 @@ inline Point3 normalized(const Point3& a) {
   return n > 0.0 ? (1.0 / n) * a : Point3{0.0, 0.0, 1.0};
 }
 
-}  // namespace isopeel::verify::vector3
+}  // namespace isopeel::vector3

@@ -1,5 +1,5 @@
 #pragma once
-/// \file allocator_policy.hpp
+/// \file heap_policy.hpp
 /// The heap policy of isopeel's programs (the CLI, the benches): large inputs build and free
 /// arrays of tens of megabytes one after another (the Delaunay triangulation's cells, the
 /// simplex lists, the complex, the topology pass).
@@ -10,9 +10,8 @@ namespace isopeel {
 /// largest M_MMAP_THRESHOLD) from the heap and keep up to 1 GiB of freed heap memory instead
 /// of returning it to the system. By default glibc maps each allocation above a threshold
 /// (128 KiB, raised as such blocks are freed) with its own mmap and unmaps it when freed, so
-/// the next array of that size takes its page faults again; on the VM of docs/performance.md
-/// `isopeel peel` on 10⁶ points ran 5 % faster with this policy (13.8 s against 14.5 s,
-/// pinned, 3 runs each) for 1 % more peak RSS.
+/// the next array of that size takes its page faults again (measurements: docs/performance.md,
+/// "Heap policy").
 ///
 /// Call it once, first thing in main(), before any large allocation; libraries never call
 /// it. Returns whether glibc accepted both settings.

@@ -4,8 +4,8 @@
 
 #include <unistd.h>
 
-#include <isopeel/verify/atomic_file.hpp>
-#include <isopeel/verify/errors.hpp>
+#include <isopeel/core/atomic_file.hpp>
+#include <isopeel/core/errors.hpp>
 
 namespace isopeel {
 

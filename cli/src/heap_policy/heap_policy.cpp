@@ -1,6 +1,6 @@
 #include <cstdlib>  // with glibc, defines __GLIBC__ (no header above this one did)
 
-#include <isopeel/verify/allocator_policy.hpp>
+#include "heap_policy.hpp"
 
 #ifdef __GLIBC__
 #include <malloc.h>

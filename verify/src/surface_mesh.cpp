@@ -2,17 +2,17 @@
 
 #include <stdexcept>
 
-#include <isopeel/reference/surface_mesh.hpp>
 #include <isopeel/verify/orientation.hpp>
+#include <isopeel/verify/surface_mesh.hpp>
 
-namespace isopeel::reference {
+namespace isopeel::verify {
 
-std::optional<SurfaceMesh> to_surface_mesh(const verify::TriangleComplex& surface,
+std::optional<SurfaceMesh> to_surface_mesh(const TriangleComplex& surface,
                                            const std::vector<Point3>& positions) {
   if (positions.size() < surface.vertex_count) {
     throw std::invalid_argument("to_surface_mesh: fewer positions than vertex ids");
   }
-  const verify::OrientedComplex oriented = verify::orient_consistently(surface);
+  const OrientedComplex oriented = orient_consistently(surface);
   if (!oriented.all_oriented) return std::nullopt;
   SurfaceMesh mesh;
   std::vector<SurfaceMesh::VertexHandle> handles;
@@ -28,4 +28,4 @@ std::optional<SurfaceMesh> to_surface_mesh(const verify::TriangleComplex& surfac
   return mesh;
 }
 
-}  // namespace isopeel::reference
+}  // namespace isopeel::verify

@@ -1,6 +1,7 @@
 #pragma once
 /// \file surface_mesh.hpp
-/// PEEL's output as an OpenMesh halfedge mesh, for outputs a halfedge mesh can hold.
+/// A triangle complex with positions (e.g. PEEL's output) as an OpenMesh halfedge mesh, for
+/// complexes a halfedge mesh can hold.
 
 #include <optional>
 #include <vector>
@@ -9,7 +10,7 @@
 
 #include <isopeel/verify/complex.hpp>
 
-namespace isopeel::reference {
+namespace isopeel::verify {
 
 /// OpenMesh traits with double-precision points (OpenMesh's default is float, which would
 /// move the vertices: 0.1 becomes 0.10000000149011612).
@@ -23,13 +24,13 @@ using SurfaceMesh = OpenMesh::TriMesh_ArrayKernelT<DoublePrecisionTraits>;
 
 /// `surface` as a SurfaceMesh: vertex i is positions[i] for every i < vertex_count
 /// (unreferenced vertices included, so ids are kept), faces coherently oriented by
-/// verify::orient_consistently, in the order of `surface`.
+/// orient_consistently, in the order of `surface`.
 /// Returns std::nullopt when the complex cannot be a halfedge mesh: a component that is
 /// non-orientable (a Möbius band) or non-manifold, or a face OpenMesh refuses (a vertex
 /// whose star is two disks meeting at it).
 /// \pre positions.size() ≥ surface.vertex_count (else std::invalid_argument).
 /// Complexity: O(V + F log F).
-[[nodiscard]] std::optional<SurfaceMesh> to_surface_mesh(const verify::TriangleComplex& surface,
+[[nodiscard]] std::optional<SurfaceMesh> to_surface_mesh(const TriangleComplex& surface,
                                                          const std::vector<Point3>& positions);
 
-}  // namespace isopeel::reference
+}  // namespace isopeel::verify

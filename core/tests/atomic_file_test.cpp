@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include <isopeel/verify/atomic_file.hpp>
-#include <isopeel/verify/errors.hpp>
+#include <isopeel/core/atomic_file.hpp>
+#include <isopeel/core/errors.hpp>
 
 namespace fs = std::filesystem;
 
