@@ -130,6 +130,82 @@ struct Header {
   std::size_t end_header_line = 0;  ///< line number of end_header
 };
 
+/// The rest of a 'format <encoding> 1.0' line.
+Encoding parse_format(Tokens& tokens, const std::string& source, std::size_t number) {
+  std::string_view name;
+  std::string_view version;
+  if (!tokens.next(name) || !tokens.next(version) || !tokens.at_end()) {
+    fail_at_line(source, number, "expected 'format <encoding> 1.0'");
+  }
+  Encoding encoding = Encoding::Ascii;
+  if (name == "ascii") {
+    encoding = Encoding::Ascii;
+  } else if (name == "binary_little_endian") {
+    encoding = Encoding::LittleEndian;
+  } else if (name == "binary_big_endian") {
+    encoding = Encoding::BigEndian;
+  } else {
+    fail_at_line(source, number, "unknown PLY format " + quote(name));
+  }
+  if (version != "1.0") fail_at_line(source, number, "unsupported PLY version " + quote(version));
+  return encoding;
+}
+
+/// The rest of an 'element <name> <count>' line (no properties yet).
+Element parse_element(Tokens& tokens, const std::string& source, std::size_t number) {
+  std::string_view name;
+  std::string_view count;
+  if (!tokens.next(name) || !tokens.next(count) || !tokens.at_end()) {
+    fail_at_line(source, number, "expected 'element <name> <count>'");
+  }
+  std::int64_t value = 0;
+  const auto status = parse_integer(count, value);
+  if (status != NumberStatus::Ok) {
+    fail_at_line(source, number, "bad element count: " + describe(status, count));
+  }
+  if (value < 0) fail_at_line(source, number, "negative count for element " + quote(name));
+  Element element;
+  element.name = std::string(name);
+  element.count = static_cast<std::uint64_t>(value);
+  element.header_line = number;
+  return element;
+}
+
+/// The rest of a 'property <type> <name>' or 'property list <count type> <item type> <name>'
+/// line.
+Property parse_property(Tokens& tokens, const std::string& source, std::size_t number) {
+  Property property;
+  std::string_view type;
+  if (!tokens.next(type)) fail_at_line(source, number, "expected a property type");
+  if (type == "list") {
+    std::string_view count_type;
+    std::string_view item_type;
+    if (!tokens.next(count_type) || !tokens.next(item_type)) {
+      fail_at_line(source, number, "expected 'property list <count type> <item type> <name>'");
+    }
+    const auto c = scalar_from_name(count_type);
+    const auto i = scalar_from_name(item_type);
+    if (!c) fail_at_line(source, number, "unknown PLY type " + quote(count_type));
+    if (!i) fail_at_line(source, number, "unknown PLY type " + quote(item_type));
+    if (!is_integer(*c)) fail_at_line(source, number, "list count type must be an integer type");
+    property.is_list = true;
+    property.count_type = *c;
+    property.type = *i;
+  } else {
+    const auto s = scalar_from_name(type);
+    if (!s) fail_at_line(source, number, "unknown PLY type " + quote(type));
+    property.type = *s;
+  }
+  std::string_view name;
+  if (!tokens.next(name) || !tokens.at_end()) {
+    fail_at_line(source, number, "expected one property name after the type");
+  }
+  property.name = std::string(name);
+  return property;
+}
+
+/// The header, from the 'ply' line to 'end_header': the format line first, then elements
+/// each followed by its properties; comment and obj_info lines are skipped.
 Header parse_header(const std::string& source, std::string_view bytes) {
   TextLines lines(bytes);
   std::string_view line;
@@ -142,100 +218,31 @@ Header parse_header(const std::string& source, std::string_view bytes) {
   Header header;
   bool have_format = false;
   bool ended = false;
-  while (lines.next(line)) {
+  while (!ended && lines.next(line)) {
     const std::size_t number = lines.line_number();
     Tokens tokens(line);
     std::string_view keyword;
-    if (!tokens.next(keyword)) continue;
+    if (!tokens.next(keyword) || keyword == "comment" || keyword == "obj_info") continue;
     if (keyword == "end_header") {
       if (!tokens.at_end()) fail_at_line(source, number, "text after end_header");
       ended = true;
-      break;
-    }
-    if (keyword == "comment" || keyword == "obj_info") continue;
-    if (keyword == "format") {
-      std::string_view name;
-      std::string_view version;
-      if (!tokens.next(name) || !tokens.next(version) || !tokens.at_end()) {
-        fail_at_line(source, number, "expected 'format <encoding> 1.0'");
-      }
-      if (name == "ascii") {
-        header.encoding = Encoding::Ascii;
-      } else if (name == "binary_little_endian") {
-        header.encoding = Encoding::LittleEndian;
-      } else if (name == "binary_big_endian") {
-        header.encoding = Encoding::BigEndian;
-      } else {
-        fail_at_line(source, number, "unknown PLY format " + quote(name));
-      }
-      if (version != "1.0")
-        fail_at_line(source, number, "unsupported PLY version " + quote(version));
+    } else if (keyword == "format") {
+      header.encoding = parse_format(tokens, source, number);
       have_format = true;
-      continue;
-    }
-    if (!have_format) fail_at_line(source, number, "expected the 'format' line after 'ply'");
-    if (keyword == "element") {
-      Element element;
-      std::string_view name;
-      std::string_view count;
-      if (!tokens.next(name) || !tokens.next(count) || !tokens.at_end()) {
-        fail_at_line(source, number, "expected 'element <name> <count>'");
-      }
-      std::int64_t value = 0;
-      const auto status = parse_integer(count, value);
-      if (status != NumberStatus::Ok) {
-        fail_at_line(source, number, "bad element count: " + describe(status, count));
-      }
-      if (value < 0) {
-        fail_at_line(source, number, "negative count for element " + quote(name));
-      }
-      element.name = std::string(name);
-      element.count = static_cast<std::uint64_t>(value);
-      element.header_line = number;
-      header.elements.push_back(std::move(element));
-      continue;
-    }
-    if (keyword == "property") {
+    } else if (!have_format) {
+      fail_at_line(source, number, "expected the 'format' line after 'ply'");
+    } else if (keyword == "element") {
+      header.elements.push_back(parse_element(tokens, source, number));
+    } else if (keyword == "property") {
       if (header.elements.empty()) fail_at_line(source, number, "property before any element");
-      Property property;
-      std::string_view type;
-      if (!tokens.next(type)) fail_at_line(source, number, "expected a property type");
-      if (type == "list") {
-        std::string_view count_type;
-        std::string_view item_type;
-        if (!tokens.next(count_type) || !tokens.next(item_type)) {
-          fail_at_line(source, number, "expected 'property list <count type> <item type> <name>'");
-        }
-        const auto c = scalar_from_name(count_type);
-        const auto i = scalar_from_name(item_type);
-        if (!c) fail_at_line(source, number, "unknown PLY type " + quote(count_type));
-        if (!i) fail_at_line(source, number, "unknown PLY type " + quote(item_type));
-        if (!is_integer(*c)) {
-          fail_at_line(source, number, "list count type must be an integer type");
-        }
-        property.is_list = true;
-        property.count_type = *c;
-        property.type = *i;
-      } else {
-        const auto s = scalar_from_name(type);
-        if (!s) fail_at_line(source, number, "unknown PLY type " + quote(type));
-        property.type = *s;
-      }
-      std::string_view name;
-      if (!tokens.next(name) || !tokens.at_end()) {
-        fail_at_line(source, number, "expected one property name after the type");
-      }
-      property.name = std::string(name);
-      header.elements.back().properties.push_back(std::move(property));
-      continue;
+      header.elements.back().properties.push_back(parse_property(tokens, source, number));
+    } else {
+      fail_at_line(source, number,
+                   "PLY header line starts with " + quote(keyword) +
+                       ", not with a header keyword (missing end_header?)");
     }
-    fail_at_line(source, number,
-                 "PLY header line starts with " + quote(keyword) +
-                     ", not with a header keyword (missing end_header?)");
   }
-  if (!ended) {
-    fail_at_line(source, lines.line_number(), "PLY header has no end_header line");
-  }
+  if (!ended) fail_at_line(source, lines.line_number(), "PLY header has no end_header line");
   if (!have_format) fail_at_line(source, lines.line_number(), "PLY header has no format line");
   header.body_offset = lines.offset();
   header.end_header_line = lines.line_number();
