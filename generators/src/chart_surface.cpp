@@ -8,7 +8,6 @@
 #include <isopeel/generators/chart_surface.hpp>
 #include <isopeel/generators/nearest_neighbours.hpp>
 #include <isopeel/generators/random.hpp>
-#include <isopeel/generators/reach.hpp>
 
 #include "gauss_legendre.hpp"
 
@@ -18,8 +17,30 @@ using namespace detail;
 using namespace vector3;
 
 namespace {
+
 constexpr std::size_t kGuessU = 96;
 constexpr std::size_t kGuessV = 48;
+constexpr std::size_t kAreaCells = 64;
+
+/// Calls f(u, v, w) at the 4×4 Gauss-Legendre nodes of each of the kAreaCells² cells of the
+/// parameter rectangle, w the product of the two node weights.
+template <class F>
+void for_each_area_node(const ChartDomain& d, F&& f) {
+  const double hu = (d.u1 - d.u0) / kAreaCells;
+  const double hv = (d.v1 - d.v0) / kAreaCells;
+  for (std::size_t i = 0; i < kAreaCells; ++i) {
+    for (std::size_t j = 0; j < kAreaCells; ++j) {
+      for (int a = 0; a < 4; ++a) {
+        for (int b = 0; b < 4; ++b) {
+          const double u = d.u0 + hu * (static_cast<double>(i) + 0.5 + 0.5 * kGaussNodes[a]);
+          const double v = d.v0 + hv * (static_cast<double>(j) + 0.5 + 0.5 * kGaussNodes[b]);
+          f(u, v, kGaussWeights[a] * kGaussWeights[b]);
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 ChartSurface::ChartSurface(ChartDefinition definition) : def_(std::move(definition)) {
@@ -27,42 +48,24 @@ ChartSurface::ChartSurface(ChartDefinition definition) : def_(std::move(definiti
   if (!(d.u1 > d.u0) || !(d.v1 > d.v0)) {
     throw InputError(def_.name + ": empty parameter rectangle");
   }
-  // Area by composite Gauss-Legendre quadrature; the area-element bound on the same nodes
-  // plus the cell corners.
-  constexpr std::size_t kAreaCells = 64;
+  // The area-element bound on the quadrature nodes of compute_area() plus the cell corners.
+  double jmax = 0.0;
+  for_each_area_node(
+      d, [&](double u, double v, double) { jmax = std::max(jmax, area_element(u, v)); });
   const double hu = (d.u1 - d.u0) / kAreaCells;
   const double hv = (d.v1 - d.v0) / kAreaCells;
-  double area = 0.0;
-  double jmax = 0.0;
-  for (std::size_t i = 0; i < kAreaCells; ++i) {
-    for (std::size_t j = 0; j < kAreaCells; ++j) {
-      for (int a = 0; a < 4; ++a) {
-        for (int b = 0; b < 4; ++b) {
-          const double u = d.u0 + hu * (static_cast<double>(i) + 0.5 + 0.5 * kGaussNodes[a]);
-          const double v = d.v0 + hv * (static_cast<double>(j) + 0.5 + 0.5 * kGaussNodes[b]);
-          Point3 su, sv;
-          derivatives(u, v, su, sv);
-          const double jac = norm(cross(su, sv));
-          area += kGaussWeights[a] * kGaussWeights[b] * jac;
-          jmax = std::max(jmax, jac);
-        }
-      }
-    }
-  }
-  area_ = area * hu * hv / 4.0;
   for (std::size_t i = 0; i <= kAreaCells; ++i) {
     for (std::size_t j = 0; j <= kAreaCells; ++j) {
-      Point3 su, sv;
-      derivatives(d.u0 + hu * static_cast<double>(i), d.v0 + hv * static_cast<double>(j), su, sv);
-      jmax = std::max(jmax, norm(cross(su, sv)));
+      jmax = std::max(jmax, area_element(d.u0 + hu * static_cast<double>(i),
+                                         d.v0 + hv * static_cast<double>(j)));
     }
   }
   jacobian_bound_ = 1.05 * jmax;
 
   // Initial guesses for closest_point: the exact points of a 96×48 parameter grid. A pole
   // row is replaced by a row a quarter step inside: at the pole S_u = 0, so Levenberg-
-  // Marquardt started there cannot move u (its damping scales with |S_u|²) and returned the
-  // pole itself for every query near it.
+  // Marquardt started there cannot move u (its damping scales with |S_u|²) and would return
+  // the pole itself for every query near it.
   std::vector<Point3> points;
   points.reserve((kGuessU + 1) * (kGuessV + 1));
   for (std::size_t i = 0; i <= kGuessU; ++i) {
@@ -153,8 +156,8 @@ ChartSurface::Parameters ChartSurface::wrap(Parameters p) const {
 
 bool ChartSurface::on_boundary(const Parameters& p) const {
   const auto& d = def_.domain;
-  const double tu = 1e-12 * (d.u1 - d.u0);
-  const double tv = 1e-12 * (d.v1 - d.v0);
+  const double tu = def_.solver.boundary_tolerance * (d.u1 - d.u0);
+  const double tv = def_.solver.boundary_tolerance * (d.v1 - d.v0);
   if (d.u_sides == USides::Open && (p.u <= d.u0 + tu || p.u >= d.u1 - tu)) return true;
   if (!d.v_periodic) {
     if (!d.pole_at_v0 && p.v <= d.v0 + tv) return true;
@@ -183,17 +186,29 @@ ClosestPoint ChartSurface::foot(const Point3& query, ChartParameters p) const {
 }
 
 ChartParameters ChartSurface::descend(const Point3& query, ChartParameters start) const {
+  return polish(query, levenberg_marquardt(query, start));
+}
+
+std::array<bool, 2> ChartSurface::held_at_bound(const Parameters& p, double gu, double gv) const {
   const auto& d = def_.domain;
-  Parameters p = start;
+  const double tu = def_.solver.parameter_tolerance * (d.u1 - d.u0);
+  const double tv = def_.solver.parameter_tolerance * (d.v1 - d.v0);
+  const bool u_open = d.u_sides == USides::Open;
+  return {u_open && ((p.u <= d.u0 + tu && gu > 0) || (p.u >= d.u1 - tu && gu < 0)),
+          !d.v_periodic && ((p.v <= d.v0 + tv && gv > 0) || (p.v >= d.v1 - tv && gv < 0))};
+}
+
+ChartSurface::Parameters ChartSurface::levenberg_marquardt(const Point3& query,
+                                                           Parameters p) const {
+  const auto& d = def_.domain;
+  const ChartSolverTolerances& tol = def_.solver;
   auto cost_of = [&](const Parameters& q) {
     const Point3 r = evaluate(q.u, q.v) - query;
     return dot(r, r);
   };
   double cost = cost_of(p);
-  double lambda = 1e-3;
-  const double tu = 1e-13 * (d.u1 - d.u0);
-  const double tv = 1e-13 * (d.v1 - d.v0);
-  for (int iteration = 0; iteration < 100; ++iteration) {
+  double lambda = tol.initial_damping;
+  for (int iteration = 0; iteration < tol.max_descent_steps; ++iteration) {
     Point3 su, sv;
     derivatives(p.u, p.v, su, sv);
     const Point3 r = evaluate(p.u, p.v) - query;
@@ -201,10 +216,7 @@ ChartParameters ChartSurface::descend(const Point3& query, ChartParameters start
     const double gu = dot(su, r), gv = dot(sv, r);
     // Sides that are not identified are constraints: a coordinate at its bound whose
     // descent direction points outward is held fixed (projected Levenberg-Marquardt).
-    const bool u_open = d.u_sides == USides::Open;
-    const bool hold_u = u_open && ((p.u <= d.u0 + tu && gu > 0) || (p.u >= d.u1 - tu && gu < 0));
-    const bool hold_v =
-        !d.v_periodic && ((p.v <= d.v0 + tv && gv > 0) || (p.v >= d.v1 - tv && gv < 0));
+    const auto [hold_u, hold_v] = held_at_bound(p, gu, gv);
     const double a_damped = a + lambda * a + 1e-30;
     const double c_damped = c + lambda * c + 1e-30;
     double du = 0.0, dv = 0.0;
@@ -227,37 +239,40 @@ ChartParameters ChartSurface::descend(const Point3& query, ChartParameters start
     const Parameters trial = wrap({p.u + du, p.v + dv});
     const double trial_cost = cost_of(trial);
     if (trial_cost <= cost) {
-      const bool converged = cost - trial_cost <= 1e-28 + 1e-20 * cost &&
-                             std::abs(du) <= 1e-13 * (d.u1 - d.u0) &&
-                             std::abs(dv) <= 1e-13 * (d.v1 - d.v0);
+      const bool converged =
+          cost - trial_cost <= tol.cost_tolerance_absolute + tol.cost_tolerance_relative * cost &&
+          std::abs(du) <= tol.parameter_tolerance * (d.u1 - d.u0) &&
+          std::abs(dv) <= tol.parameter_tolerance * (d.v1 - d.v0);
       p = trial;
       cost = trial_cost;
-      lambda = std::max(lambda / 4.0, 1e-12);
+      lambda = std::max(lambda / 4.0, tol.min_damping);
       if (converged) break;
     } else {
       lambda *= 8.0;
-      if (lambda > 1e12) break;
+      if (lambda > tol.max_damping) break;
     }
   }
-  // Polish: the cost |S − q|² cannot resolve tangential errors below ~1e-8 |S − q| in
-  // double precision, the gradient can; take Gauss-Newton steps while the projected gradient
-  // (tangential residual) shrinks.
+  return p;
+}
+
+// The cost |S − q|² cannot resolve tangential errors below ~1e-8 |S − q| in double
+// precision, the gradient can; so Gauss-Newton steps are taken while the projected gradient
+// (tangential residual) shrinks.
+ChartSurface::Parameters ChartSurface::polish(const Point3& query, Parameters p) const {
   const auto tangential = [&](const Parameters& q, Point3& su, Point3& sv) {
     derivatives(q.u, q.v, su, sv);
     const Point3 r = evaluate(q.u, q.v) - query;
-    double gu = dot(su, r), gv = dot(sv, r);
-    const bool u_open = d.u_sides == USides::Open;
-    if (u_open && ((q.u <= d.u0 + tu && gu > 0) || (q.u >= d.u1 - tu && gu < 0))) gu = 0.0;
-    if (!d.v_periodic && ((q.v <= d.v0 + tv && gv > 0) || (q.v >= d.v1 - tv && gv < 0))) {
-      gv = 0.0;
-    }
-    return std::array<double, 2>{gu, gv};
+    const double gu = dot(su, r), gv = dot(sv, r);
+    const auto [hold_u, hold_v] = held_at_bound(q, gu, gv);
+    return std::array<double, 2>{hold_u ? 0.0 : gu, hold_v ? 0.0 : gv};
   };
-  for (int iteration = 0; iteration < 8; ++iteration) {
+  const auto residual = [](const std::array<double, 2>& g, const Point3& su, const Point3& sv) {
+    return std::hypot(g[0] / std::max(norm(su), 1e-300), g[1] / std::max(norm(sv), 1e-300));
+  };
+  for (int iteration = 0; iteration < def_.solver.max_polish_steps; ++iteration) {
     Point3 su, sv;
     const auto g = tangential(p, su, sv);
-    const double size =
-        std::hypot(g[0] / std::max(norm(su), 1e-300), g[1] / std::max(norm(sv), 1e-300));
+    const double size = residual(g, su, sv);
     if (size == 0.0) break;
     const double a = dot(su, su), b = dot(su, sv), c = dot(sv, sv);
     double du = 0.0, dv = 0.0;
@@ -272,20 +287,19 @@ ChartParameters ChartSurface::descend(const Point3& query, ChartParameters start
       dv = (-g[1] * a + g[0] * b) / det;
     }
     const Parameters trial = wrap({p.u + du, p.v + dv});
-    Point3 tu2, tv2;
-    const auto gt = tangential(trial, tu2, tv2);
-    const double trial_size =
-        std::hypot(gt[0] / std::max(norm(tu2), 1e-300), gt[1] / std::max(norm(tv2), 1e-300));
-    if (!(trial_size < size)) break;
+    Point3 trial_su, trial_sv;
+    const auto trial_g = tangential(trial, trial_su, trial_sv);
+    if (!(residual(trial_g, trial_su, trial_sv) < size)) break;
     p = trial;
   }
   return p;
 }
 
-double ChartSurface::reach_lower_bound() const {
-  if (def_.proven_reach_bound) return *def_.proven_reach_bound;
-  std::call_once(reach_once_, [this] { numeric_reach_ = 0.5 * estimate_reach(*this); });
-  return numeric_reach_;
+double ChartSurface::compute_area() const {
+  const auto& d = def_.domain;
+  double area = 0.0;
+  for_each_area_node(d, [&](double u, double v, double w) { area += w * area_element(u, v); });
+  return area * ((d.u1 - d.u0) / kAreaCells) * ((d.v1 - d.v0) / kAreaCells) / 4.0;
 }
 
 ChartParameters ChartSurface::random_parameters(Engine& engine) const {

@@ -9,7 +9,6 @@
 #include <isopeel/core/vector3.hpp>
 #include <isopeel/generators/holed_chart_surface.hpp>
 #include <isopeel/generators/nearest_neighbours.hpp>
-#include <isopeel/generators/reach.hpp>
 
 #include "clip_mesh.hpp"
 #include "gauss_legendre.hpp"
@@ -82,25 +81,6 @@ HoledChartSurface::HoledChartSurface(HoledChartDefinition definition)
         e.center_v - 2.0 * e.semi_v > d.v0 && e.center_v + 2.0 * e.semi_v < d.v1)) {
     throw InputError(def_.name + ": the hole with its band must lie inside the chart");
   }
-  // The hole's area in polar coordinates u = u_c + a_u r cos φ, v = v_c + a_v r sin φ.
-  constexpr std::size_t kRadial = 16, kAngular = 64;
-  const double hr = 1.0 / kRadial, hp = 2.0 * pi / kAngular;
-  double hole_area = 0.0;
-  for (std::size_t i = 0; i < kRadial; ++i) {
-    for (std::size_t j = 0; j < kAngular; ++j) {
-      for (int a = 0; a < 4; ++a) {
-        for (int b = 0; b < 4; ++b) {
-          const double r = hr * (static_cast<double>(i) + 0.5 + 0.5 * kGaussNodes[a]);
-          const double phi = hp * (static_cast<double>(j) + 0.5 + 0.5 * kGaussNodes[b]);
-          const double u = e.center_u + e.semi_u * r * std::cos(phi);
-          const double v = e.center_v + e.semi_v * r * std::sin(phi);
-          hole_area += kGaussWeights[a] * kGaussWeights[b] * def_.chart->area_element(u, v) * r;
-        }
-      }
-    }
-  }
-  area_ = def_.chart->area() - hole_area * e.semi_u * e.semi_v * hr * hp / 4.0;
-
   std::vector<Point3> points;
   for (std::size_t i = 0; i <= kGuessU; ++i) {
     for (std::size_t j = 0; j <= kGuessV; ++j) {
@@ -158,9 +138,26 @@ ClosestPoint HoledChartSurface::closest_point(const Point3& query) const {
   return result;
 }
 
-double HoledChartSurface::reach_lower_bound() const {
-  std::call_once(reach_once_, [this] { numeric_reach_ = 0.5 * estimate_reach(*this); });
-  return numeric_reach_;
+double HoledChartSurface::compute_area() const {
+  const auto& e = def_.hole;
+  // The hole's area in polar coordinates u = u_c + a_u r cos φ, v = v_c + a_v r sin φ.
+  constexpr std::size_t kRadial = 16, kAngular = 64;
+  const double hr = 1.0 / kRadial, hp = 2.0 * pi / kAngular;
+  double hole_area = 0.0;
+  for (std::size_t i = 0; i < kRadial; ++i) {
+    for (std::size_t j = 0; j < kAngular; ++j) {
+      for (int a = 0; a < 4; ++a) {
+        for (int b = 0; b < 4; ++b) {
+          const double r = hr * (static_cast<double>(i) + 0.5 + 0.5 * kGaussNodes[a]);
+          const double phi = hp * (static_cast<double>(j) + 0.5 + 0.5 * kGaussNodes[b]);
+          const double u = e.center_u + e.semi_u * r * std::cos(phi);
+          const double v = e.center_v + e.semi_v * r * std::sin(phi);
+          hole_area += kGaussWeights[a] * kGaussWeights[b] * def_.chart->area_element(u, v) * r;
+        }
+      }
+    }
+  }
+  return def_.chart->area() - hole_area * e.semi_u * e.semi_v * hr * hp / 4.0;
 }
 
 SurfacePoint HoledChartSurface::random_point(Engine& engine) const {

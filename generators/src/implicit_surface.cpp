@@ -8,7 +8,6 @@
 #include <isopeel/generators/implicit_surface.hpp>
 #include <isopeel/generators/nearest_neighbours.hpp>
 #include <isopeel/generators/random.hpp>
-#include <isopeel/generators/reach.hpp>
 
 #include "mesh_area.hpp"
 
@@ -74,15 +73,8 @@ ClosestPoint ImplicitSurface::closest_point(const Point3& query) const {
   return result;
 }
 
-double ImplicitSurface::area() const {
-  std::call_once(area_once_,
-                 [this] { area_ = mesh_area(reference_mesh(2 * def_.sampling_resolution)); });
-  return area_;
-}
-
-double ImplicitSurface::reach_lower_bound() const {
-  std::call_once(reach_once_, [this] { numeric_reach_ = 0.5 * estimate_reach(*this); });
-  return numeric_reach_;
+double ImplicitSurface::compute_area() const {
+  return mesh_area(reference_mesh(2 * def_.sampling_resolution));
 }
 
 SurfacePoint ImplicitSurface::random_point(Engine& engine) const {

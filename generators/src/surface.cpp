@@ -1,4 +1,5 @@
 /// \file surface.cpp
+#include <isopeel/generators/reach.hpp>
 #include <isopeel/generators/surface.hpp>
 #include <isopeel/verify/classification.hpp>
 
@@ -34,6 +35,17 @@ nlohmann::json to_json(const SurfaceTruth& truth) {
   if (truth.boundary_linking_number) j["boundary_linking_number"] = *truth.boundary_linking_number;
   if (truth.boundary_knot) j["boundary_knot"] = *truth.boundary_knot;
   return j;
+}
+
+double CachedSurface::area() const {
+  std::call_once(area_once_, [this] { area_ = compute_area(); });
+  return area_;
+}
+
+double CachedSurface::reach_lower_bound() const {
+  if (const auto proven = proven_reach_bound()) return *proven;
+  std::call_once(reach_once_, [this] { numeric_reach_ = 0.5 * estimate_reach(*this); });
+  return numeric_reach_;
 }
 
 }  // namespace isopeel::generators

@@ -4,7 +4,6 @@
 
 #include <isopeel/core/errors.hpp>
 #include <isopeel/core/vector3.hpp>
-#include <isopeel/generators/reach.hpp>
 #include <isopeel/generators/trimmed_surface.hpp>
 
 #include "clip_mesh.hpp"
@@ -54,16 +53,8 @@ ClosestPoint TrimmedSurface::closest_point(const Point3& query) const {
   return result;
 }
 
-double TrimmedSurface::area() const {
-  if (def_.exact_area) return *def_.exact_area;
-  std::call_once(area_once_, [this] { area_ = mesh_area(reference_mesh(384)); });
-  return area_;
-}
-
-double TrimmedSurface::reach_lower_bound() const {
-  if (def_.proven_reach_bound) return *def_.proven_reach_bound;
-  std::call_once(reach_once_, [this] { numeric_reach_ = 0.5 * estimate_reach(*this); });
-  return numeric_reach_;
+double TrimmedSurface::compute_area() const {
+  return def_.exact_area ? *def_.exact_area : mesh_area(reference_mesh(384));
 }
 
 SurfacePoint TrimmedSurface::random_point(Engine& engine) const {

@@ -6,9 +6,9 @@
 /// one point: a pole). Sides that are neither identified nor collapsed form ∂Σ.
 /// Disks, caps, annuli, cylinders, twisted bands, spheres, tori and height fields are charts.
 
+#include <array>
 #include <functional>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,6 +43,26 @@ struct ChartMesh {
   std::vector<ChartParameters> parameters;
 };
 
+/// The settings of a chart's closest-point solver (ChartSurface::descend): projected
+/// Levenberg-Marquardt on the cost |S(u, v) − query|², then Gauss-Newton steps on the
+/// tangential residual. Lengths in the parameter rectangle are relative to its sides
+/// (u1 − u0, v1 − v0). The defaults give feet exact to ~1e-10 on the catalogue charts.
+struct ChartSolverTolerances {
+  int max_descent_steps = 100;  ///< Levenberg-Marquardt iterations, accepted or rejected
+  int max_polish_steps = 8;     ///< Gauss-Newton steps, each taken only if it shrinks the residual
+  double initial_damping = 1e-3;  ///< λ of the first step (a multiple of the Hessian diagonal)
+  double min_damping = 1e-12;     ///< λ is divided by 4 after an accepted step, down to this
+  double max_damping = 1e12;      ///< λ is multiplied by 8 after a rejected step; above this, stop
+  /// A coordinate within this (× its side) of a bound of an open side is at the bound (held
+  /// there when the descent points outward); a step shorter than this in both coordinates,
+  /// with a cost decrease below the cost tolerance, ends the descent.
+  double parameter_tolerance = 1e-13;
+  double cost_tolerance_absolute = 1e-28;  ///< converged: decrease ≤ absolute + relative × cost
+  double cost_tolerance_relative = 1e-20;  ///< (see cost_tolerance_absolute)
+  /// A foot within this (× the side) of an open side or boundary is reported on ∂Σ.
+  double boundary_tolerance = 1e-12;
+};
+
 /// Everything that defines a chart surface.
 struct ChartDefinition {
   std::string name;  ///< canonical spec (Surface::name())
@@ -52,24 +72,18 @@ struct ChartDefinition {
   std::function<Point3(double u, double v)> evaluate;
   /// A proven lower bound of ρ (docs/surfaces.md); empty: numerical (see Surface).
   std::optional<double> proven_reach_bound;
+  ChartSolverTolerances solver;  ///< the closest-point solver's settings
 };
 
 /// A surface with one chart (see file comment). Construction evaluates S on a 96×48 grid for
 /// the closest-point initial guesses and the area-element bound: O(1) but ~10⁵ evaluations.
-class ChartSurface final : public Surface {
+class ChartSurface final : public CachedSurface {
  public:
   explicit ChartSurface(ChartDefinition definition);
 
   [[nodiscard]] std::string name() const override { return def_.name; }
   [[nodiscard]] SurfaceTruth truth() const override { return def_.truth; }
   [[nodiscard]] ClosestPoint closest_point(const Point3& query) const override;
-  /// Composite 4-point Gauss-Legendre quadrature of |S_u × S_v| on 64×64 cells (derivatives
-  /// by central differences): relative error ≲ 1e-9 on the catalogue charts.
-  [[nodiscard]] double area() const override { return area_; }
-  [[nodiscard]] double reach_lower_bound() const override;
-  [[nodiscard]] bool reach_bound_is_proven() const override {
-    return def_.proven_reach_bound.has_value();
-  }
   /// `resolution` columns along u, and rows along v in proportion to the lengths of the two
   /// parameter directions (at least 4). Seams and poles share vertices.
   [[nodiscard]] ReferenceMesh reference_mesh(std::size_t resolution) const override;
@@ -92,25 +106,37 @@ class ChartSurface final : public Surface {
   [[nodiscard]] const ChartDomain& domain() const { return def_.domain; }
   /// The area element |S_u × S_v| (central differences).
   [[nodiscard]] double area_element(double u, double v) const;
-  /// The local minimiser of |S − query|² reached from `start` (the descent of closest_point).
+  /// The local minimiser of |S − query|² reached from `start` (the descent of closest_point):
+  /// at most solver.max_descent_steps Levenberg-Marquardt steps, then at most
+  /// solver.max_polish_steps Gauss-Newton steps (ChartSolverTolerances). Complexity: O(1).
   [[nodiscard]] ChartParameters descend(const Point3& query, ChartParameters start) const;
   /// The ClosestPoint record of the foot S(p) of `query`.
   [[nodiscard]] ClosestPoint foot(const Point3& query, ChartParameters p) const;
+
+ protected:
+  /// Composite 4-point Gauss-Legendre quadrature of |S_u × S_v| on 64×64 cells (derivatives
+  /// by central differences): relative error ≲ 1e-9 on the catalogue charts.
+  [[nodiscard]] double compute_area() const override;
+  [[nodiscard]] std::optional<double> proven_reach_bound() const override {
+    return def_.proven_reach_bound;
+  }
 
  private:
   using Parameters = ChartParameters;
   void derivatives(double u, double v, Point3& su, Point3& sv) const;
   [[nodiscard]] Parameters wrap(Parameters p) const;
+  /// Whether each coordinate of `p` is at a bound of an open side with the gradient (gu, gv)
+  /// of the cost pointing outward: the projected methods hold such a coordinate fixed.
+  [[nodiscard]] std::array<bool, 2> held_at_bound(const Parameters& p, double gu, double gv) const;
+  [[nodiscard]] Parameters levenberg_marquardt(const Point3& query, Parameters p) const;
+  [[nodiscard]] Parameters polish(const Point3& query, Parameters p) const;
   [[nodiscard]] bool on_boundary(const Parameters& p) const;
 
   ChartDefinition def_;
-  double area_ = 0.0;
   double jacobian_bound_ = 0.0;
   std::array<Point3, 2> box_{};
   std::vector<Parameters> guess_parameters_;
   std::shared_ptr<const PointGrid> guess_grid_;
-  mutable std::once_flag reach_once_;
-  mutable double numeric_reach_ = 0.0;
 };
 
 }  // namespace isopeel::generators

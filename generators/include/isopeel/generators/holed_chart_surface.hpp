@@ -6,7 +6,6 @@
 /// becomes an embedded Klein bottle minus a disk (docs/surfaces.md).
 
 #include <memory>
-#include <mutex>
 #include <string>
 #include <vector>
 
@@ -36,9 +35,9 @@ struct HoledChartDefinition {
 };
 
 /// See file comment. The reach bound is numerical (half estimate_reach).
-class HoledChartSurface final : public Surface {
+class HoledChartSurface final : public CachedSurface {
  public:
-  /// Precomputes the hole's area and the closest-point guesses (a 192×96 parameter grid
+  /// Precomputes the closest-point guesses (a 192×96 parameter grid
   /// outside the hole plus 256 rim points): O(1), ~10⁵ evaluations.
   explicit HoledChartSurface(HoledChartDefinition definition);
 
@@ -48,11 +47,6 @@ class HoledChartSurface final : public Surface {
   /// hole, the nearest rim point (256 rim samples, then Newton on the rim angle) with
   /// on_boundary set.
   [[nodiscard]] ClosestPoint closest_point(const Point3& query) const override;
-  /// The chart's area minus the hole's: 4-point Gauss-Legendre on 16 radial × 64 angular
-  /// cells of the ellipse in polar coordinates (area element × a_u a_v r).
-  [[nodiscard]] double area() const override { return area_; }
-  [[nodiscard]] double reach_lower_bound() const override;
-  [[nodiscard]] bool reach_bound_is_proven() const override { return false; }
   /// The chart's grid on `resolution` uniform columns and resolution/2 uniform rows, with the
   /// lines inside the band of twice the hole's semi-axes replaced by resolution/2 lines each
   /// way (mirrored rows on a twisted chart), clipped along the ellipse: cut vertices at the
@@ -68,15 +62,17 @@ class HoledChartSurface final : public Surface {
   [[nodiscard]] const ChartSurface& chart() const { return *def_.chart; }
   [[nodiscard]] const ParameterEllipse& hole() const { return def_.hole; }
 
+ protected:
+  /// The chart's area minus the hole's: 4-point Gauss-Legendre on 16 radial × 64 angular
+  /// cells of the ellipse in polar coordinates (area element × a_u a_v r).
+  [[nodiscard]] double compute_area() const override;
+
  private:
   [[nodiscard]] double rim_angle(const Point3& query) const;
 
   HoledChartDefinition def_;
-  double area_ = 0.0;
   std::vector<ChartParameters> guess_parameters_;
   std::shared_ptr<const PointGrid> guess_grid_;
-  mutable std::once_flag reach_once_;
-  mutable double numeric_reach_ = 0.0;
 };
 
 }  // namespace isopeel::generators

@@ -8,7 +8,6 @@
 
 #include <functional>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <vector>
 
@@ -26,7 +25,7 @@ struct ImplicitDefinition {
   std::size_t sampling_resolution = 72;           ///< grid of the sampling mesh
 };
 
-class ImplicitSurface final : public Surface {
+class ImplicitSurface final : public CachedSurface {
  public:
   /// Builds the sampling mesh (marching tetrahedra at `sampling_resolution`): O(res³).
   explicit ImplicitSurface(ImplicitDefinition definition);
@@ -34,13 +33,9 @@ class ImplicitSurface final : public Surface {
   [[nodiscard]] std::string name() const override { return def_.name; }
   [[nodiscard]] SurfaceTruth truth() const override { return def_.truth; }
   /// From the nearest sampling-mesh vertex: y ← P(y + T_y(q − y)) with T_y the projection on
-  /// the tangent plane and P three Newton steps onto F = 0, until the step is < 1e-13.
+  /// the tangent plane and P the Newton projection onto F = 0 (project()), until the step is
+  /// < 1e-13, at most 60 times.
   [[nodiscard]] ClosestPoint closest_point(const Point3& query) const override;
-  /// Area of reference_mesh(2 × sampling_resolution) (error O(h²)), computed once.
-  [[nodiscard]] double area() const override;
-  /// Numerical (half the estimate_reach value); no proven bound for implicit surfaces.
-  [[nodiscard]] double reach_lower_bound() const override;
-  [[nodiscard]] bool reach_bound_is_proven() const override { return false; }
   /// Marching tetrahedra with `resolution` cubes along the longest side of the box.
   [[nodiscard]] ReferenceMesh reference_mesh(std::size_t resolution) const override;
   /// A point of the sampling mesh drawn by area, then projected onto Σ: area-uniform up to
@@ -53,13 +48,16 @@ class ImplicitSurface final : public Surface {
   /// Newton steps x ← x − F ∇F / |∇F|² (at most 8, until |F| < 1e-14 |∇F|).
   [[nodiscard]] Point3 project(Point3 x) const;
 
+ protected:
+  /// Area of reference_mesh(2 × sampling_resolution) (error O(h²)). The reach bound is
+  /// numerical: no proven bound for implicit surfaces.
+  [[nodiscard]] double compute_area() const override;
+
  private:
   ImplicitDefinition def_;
   ReferenceMesh sampling_mesh_;
   std::vector<double> cumulative_area_;
   std::shared_ptr<const PointGrid> vertex_grid_;
-  mutable std::once_flag area_once_, reach_once_;
-  mutable double area_ = 0.0, numeric_reach_ = 0.0;
 };
 
 }  // namespace isopeel::generators

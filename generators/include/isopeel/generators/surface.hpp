@@ -8,6 +8,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <mutex>
 #include <optional>
 #include <random>
 #include <string>
@@ -95,7 +96,9 @@ class Surface {
   /// nearest point of a dense precomputed set, then refined: Gauss-Newton / Levenberg-
   /// Marquardt on the parameters with clamping at ∂Σ, or Newton projection for implicit
   /// surfaces). Exact up to ~1e-10 for queries within the reach; for farther queries it is
-  /// a good local answer. Complexity: O(1) expected (grid lookup + ≤ 50 iterations).
+  /// a good local answer. Complexity: O(1) expected: a grid lookup, then a bounded number of
+  /// steps (charts: ≤ 100 Levenberg-Marquardt + ≤ 8 Gauss-Newton steps, ChartSolverTolerances;
+  /// implicit surfaces: ≤ 60 tangent steps of ≤ 8 Newton steps each).
   [[nodiscard]] virtual ClosestPoint closest_point(const Point3& query) const = 0;
 
   /// Area of Σ (per surface: composite Gauss-Legendre quadrature of the exact area element,
@@ -119,6 +122,33 @@ class Surface {
 
   /// Axis-aligned bounding box {min, max} of Σ (not necessarily tight).
   [[nodiscard]] virtual std::array<Point3, 2> bounding_box() const = 0;
+};
+
+/// The base of the generator surfaces: area() and a numerical reach_lower_bound() computed
+/// once, on first use, and cached (std::call_once, so concurrent first calls are safe and
+/// the surface stays immutable to its users). Subclasses say how the area is computed and
+/// whether a proven reach bound is known; without one the bound is half the estimate_reach
+/// value (reach.hpp).
+class CachedSurface : public Surface {
+ public:
+  /// compute_area(), on the first call.
+  [[nodiscard]] double area() const final;
+  /// proven_reach_bound() when there is one, else 0.5 × estimate_reach(*this) (on the first
+  /// call: O(estimate_reach)).
+  [[nodiscard]] double reach_lower_bound() const final;
+  [[nodiscard]] bool reach_bound_is_proven() const final {
+    return proven_reach_bound().has_value();
+  }
+
+ protected:
+  /// The area of Σ (called at most once).
+  [[nodiscard]] virtual double compute_area() const = 0;
+  /// A proven lower bound of ρ (docs/surfaces.md), if the surface has one.
+  [[nodiscard]] virtual std::optional<double> proven_reach_bound() const { return std::nullopt; }
+
+ private:
+  mutable std::once_flag area_once_, reach_once_;
+  mutable double area_ = 0.0, numeric_reach_ = 0.0;
 };
 
 }  // namespace isopeel::generators

@@ -5,7 +5,6 @@
 /// are trimmed surfaces.
 
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,22 +29,16 @@ struct TrimmedDefinition {
 };
 
 /// See file comment. \pre the holes are disjoint and each meets the base in one disk.
-class TrimmedSurface final : public Surface {
+class TrimmedSurface final : public CachedSurface {
  public:
   explicit TrimmedSurface(TrimmedDefinition definition);
 
   [[nodiscard]] std::string name() const override { return def_.name; }
   [[nodiscard]] SurfaceTruth truth() const override { return def_.truth; }
   /// The base's closest point; when it falls in a hole, the nearest point of that hole's
-  /// boundary circle (alternating projections onto the base and the sphere ∂B, then a
-  /// tangent walk along the circle).
+  /// boundary circle (12 alternating projections onto the base and the sphere ∂B, then a
+  /// tangent walk along the circle: at most 40 steps, until a step is < 1e-13).
   [[nodiscard]] ClosestPoint closest_point(const Point3& query) const override;
-  /// exact_area when given, else the area of reference_mesh(384) (error O(h²)).
-  [[nodiscard]] double area() const override;
-  [[nodiscard]] double reach_lower_bound() const override;
-  [[nodiscard]] bool reach_bound_is_proven() const override {
-    return def_.proven_reach_bound.has_value();
-  }
   /// The base's reference mesh clipped by each ball: triangles inside are dropped, triangles
   /// across the sphere are split at points of the boundary circle shared by both sides of
   /// each cut edge (so the cut has no duplicated vertices).
@@ -57,12 +50,17 @@ class TrimmedSurface final : public Surface {
   }
   [[nodiscard]] const std::vector<Hole>& holes() const { return def_.holes; }
 
+ protected:
+  /// exact_area when given, else the area of reference_mesh(384) (error O(h²)).
+  [[nodiscard]] double compute_area() const override;
+  [[nodiscard]] std::optional<double> proven_reach_bound() const override {
+    return def_.proven_reach_bound;
+  }
+
  private:
   [[nodiscard]] Point3 onto_circle(Point3 x, const Hole& hole) const;
 
   TrimmedDefinition def_;
-  mutable std::once_flag area_once_, reach_once_;
-  mutable double area_ = 0.0, numeric_reach_ = 0.0;
 };
 
 }  // namespace isopeel::generators
