@@ -12,7 +12,7 @@ namespace isopeel::generators {
 
 using namespace vector3;
 
-std::string to_string(SamplerKind kind) {
+std::string_view to_string(SamplerKind kind) {
   switch (kind) {
     case SamplerKind::Uniform:
       return "uniform";

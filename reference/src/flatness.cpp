@@ -124,7 +124,7 @@ SequenceTopDown top_down_steps(const std::vector<Point3>& positions, const PeelS
   return result;
 }
 
-const char* to_string(Flatness type) {
+std::string_view to_string(Flatness type) {
   switch (type) {
     case Flatness::TwoTwoFlat:
       return "2-2-flat";

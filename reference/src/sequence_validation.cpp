@@ -79,7 +79,7 @@ SequenceValidation replay_sequence(SimplicialComplex3 k, const PeelSequence& seq
   return v;
 }
 
-const char* to_string(StepProblem problem) {
+std::string_view to_string(StepProblem problem) {
   switch (problem) {
     case StepProblem::TetNotInComplex:
       return "tet not in the complex";

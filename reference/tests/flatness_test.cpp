@@ -123,7 +123,7 @@ TEST(Flatness, ReportCountsAndSequenceTopDown) {
   const auto td = top_down_steps(p, s);
   EXPECT_EQ(td.top_down, 1U);
   EXPECT_EQ(td.not_top_down_steps, std::vector<std::size_t>{1});
-  EXPECT_STREQ(to_string(Flatness::OneThreeFlat), "1-3-flat");
+  EXPECT_EQ(to_string(Flatness::OneThreeFlat), "1-3-flat");
 }
 
 TEST(Flatness, DegenerateIsZeroNotNan) {

@@ -21,7 +21,7 @@ enum class SamplerKind {
 };
 
 /// "uniform", "poisson", "noisy", "varying".
-[[nodiscard]] std::string to_string(SamplerKind kind);
+[[nodiscard]] std::string_view to_string(SamplerKind kind);
 /// Inverse of to_string. \throws InputError naming the valid kinds.
 [[nodiscard]] SamplerKind parse_sampler_kind(std::string_view name);
 

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstddef>
 #include <numbers>
+#include <string_view>
 #include <vector>
 
 #include <isopeel/reference/dihedral_angle.hpp>
@@ -89,6 +90,6 @@ struct SequenceTopDown {
                                              const FlatnessOptions& options = {});
 
 /// "2-2-flat", "1-3-flat", "not flat".
-[[nodiscard]] const char* to_string(Flatness type);
+[[nodiscard]] std::string_view to_string(Flatness type);
 
 }  // namespace isopeel::reference

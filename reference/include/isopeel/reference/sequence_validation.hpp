@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <isopeel/reference/peel_sequence.hpp>
@@ -54,7 +55,7 @@ struct SequenceValidation {
                                                  const PeelSequence& sequence);
 
 /// "tet not in the complex", "tet already peeled", "edge not in tet", "not peelable".
-[[nodiscard]] const char* to_string(StepProblem problem);
+[[nodiscard]] std::string_view to_string(StepProblem problem);
 
 /// How a replayed result compares with an output mesh (e.g. the file `isopeel peel` wrote).
 struct MeshComparison {
