@@ -16,9 +16,8 @@
 
 namespace isopeel::verify::detail {
 
-/// The bytes of a whole file: not zero-filled first, and on huge pages where the kernel allows
-/// (read_points of a 120 MB .xyz, 10⁶ points with normals: 0.87 s with a zeroed std::string,
-/// 0.37 s with this, on one core of the VM of docs/performance.md).
+/// The bytes of a whole file: not zero-filled first (a std::string would be), and on huge pages
+/// where the kernel allows (measurements: docs/performance.md, "read buffer").
 class FileBytes {
  public:
   explicit FileBytes(std::size_t size) : bytes_(size) {}

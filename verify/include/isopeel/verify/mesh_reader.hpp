@@ -39,8 +39,8 @@
 /// longer (data after the declared elements) than the header says, faces with fewer than 3
 /// vertex entries, indices out of range (and index 0 in OBJ), PLY without
 /// `end_header`, binary STL whose triangle count does not match the size.
-/// Not an error: a face that lists a vertex twice (a degenerate face, issue 3: "reported and
-/// then left out of the complex"); it is kept in PolygonMesh::faces as in the file.
+/// Not an error: a face that lists a vertex twice (a degenerate face: reported, then left out
+/// of the complex by to_triangle_complex); it is kept in PolygonMesh::faces as in the file.
 
 #include <filesystem>
 

@@ -4,14 +4,11 @@
 /// triangles are written as given, so a non-orientable (Möbius band) or non-manifold complex
 /// keeps its topology — no halfedge mesh is built, no vertex is duplicated.
 ///
-/// How: isopeel's own one-pass writers (verify/src/mesh_writer.cpp), not OpenMesh's IO layer.
-/// A custom OpenMesh::IO::BaseExporter over the indexed faces was tried first (it does keep
-/// the raw faces, since the writer modules only ask it for counts, positions and each face's
-/// vertex handles), but OpenMesh 9's writers cannot write the data faithfully: the OFF and OBJ
-/// writers take positions from the float-valued BaseExporter::point() even when
-/// is_point_double() is true (0.1 is written as 0.10000000149011612), and the PLY writer
-/// dereferences BaseExporter::kernel(), which is null for an exporter that is not backed by an
-/// OpenMesh kernel (segmentation fault). Numbers are written with std::to_chars and 17
+/// How: isopeel's own one-pass writers (verify/src/mesh_writer.cpp), not OpenMesh's IO layer,
+/// whose writers cannot write raw indexed faces faithfully even through a custom
+/// BaseExporter: OFF and OBJ positions go through the float-valued BaseExporter::point(), and
+/// the PLY writer needs an OpenMesh kernel behind the exporter (docs/performance.md, "Why
+/// isopeel has its own mesh writers"). Numbers are written with std::to_chars and 17
 /// significant digits (std::numeric_limits<double>::max_digits10), so text files round-trip
 /// every double; binary PLY stores the 8-byte IEEE values. Every file is written with
 /// isopeel::write_atomically: no partial output on error.

@@ -17,7 +17,7 @@ namespace isopeel::verify {
 /// Vertex positions and polygonal faces as listed in the file, in file order. Each face has
 /// at least 3 vertex indices, each < positions.size() (the readers guarantee it). A face may
 /// list a vertex twice (a degenerate face, e.g. OFF "3 0 1 1" or an STL triangle with two equal
-/// corners): the readers keep it, to_triangle_complex counts it and leaves it out (issue 3).
+/// corners): the readers keep it, to_triangle_complex counts it and leaves it out.
 struct PolygonMesh {
   std::vector<Point3> positions;             ///< in file order
   std::vector<std::vector<VertexId>> faces;  ///< in file order, each face's order kept
