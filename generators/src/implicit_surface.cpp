@@ -94,6 +94,113 @@ SurfacePoint ImplicitSurface::random_point(Engine& engine) const {
   return {x, normalized(gradient(x))};
 }
 
+namespace {
+
+/// Marching tetrahedra over a cubic grid of the box (each cube split into the 6 tetrahedra
+/// of the permutations of the axes), every crossing vertex projected onto F = 0 and shared
+/// by the tetrahedra around its grid edge.
+class MarchingTetrahedra {
+ public:
+  MarchingTetrahedra(const ImplicitSurface& surface, const Point3& lo, double h,
+                     const std::array<std::size_t, 3>& n)
+      : surface_(surface), lo_(lo), h_(h), n_(n), f_((n[0] + 1) * (n[1] + 1) * (n[2] + 1)) {
+    for (std::size_t index = 0; index < f_.size(); ++index) {
+      f_[index] = surface.value(position(index));
+      if (f_[index] == 0.0) f_[index] = 1e-300;  // zeros count as outside
+    }
+  }
+
+  ReferenceMesh run() {
+    constexpr int kPermutations[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
+                                         {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+    for (std::size_t i = 0; i < n_[0]; ++i) {
+      for (std::size_t j = 0; j < n_[1]; ++j) {
+        for (std::size_t k = 0; k < n_[2]; ++k) {
+          for (const auto& perm : kPermutations) {
+            std::array<std::size_t, 4> tet{};
+            std::array<std::size_t, 3> c{i, j, k};
+            tet[0] = node(c);
+            for (int step = 0; step < 3; ++step) {
+              ++c[static_cast<std::size_t>(perm[step])];
+              tet[static_cast<std::size_t>(step) + 1] = node(c);
+            }
+            triangulate(tet);
+          }
+        }
+      }
+    }
+    mesh_.complex.vertex_count = mesh_.positions.size();
+    return std::move(mesh_);
+  }
+
+ private:
+  std::size_t node(const std::array<std::size_t, 3>& c) const {
+    return (c[0] * (n_[1] + 1) + c[1]) * (n_[2] + 1) + c[2];
+  }
+
+  Point3 position(std::size_t index) const {
+    const std::size_t k = index % (n_[2] + 1);
+    const std::size_t j = (index / (n_[2] + 1)) % (n_[1] + 1);
+    const std::size_t i = index / ((n_[1] + 1) * (n_[2] + 1));
+    return Point3{lo_[0] + h_ * static_cast<double>(i), lo_[1] + h_ * static_cast<double>(j),
+                  lo_[2] + h_ * static_cast<double>(k)};
+  }
+
+  /// The mesh vertex where F = 0 on the grid edge ab (linear interpolation, then projected).
+  verify::VertexId crossing(std::size_t a, std::size_t b) {
+    const std::uint64_t key = (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
+    const auto it = edge_vertex_.find(key);
+    if (it != edge_vertex_.end()) return it->second;
+    const double t = f_[a] / (f_[a] - f_[b]);
+    const Point3 x = position(a) + t * (position(b) - position(a));
+    mesh_.positions.push_back(surface_.project(x));
+    const auto id = static_cast<verify::VertexId>(mesh_.positions.size() - 1);
+    edge_vertex_.emplace(key, id);
+    return id;
+  }
+
+  /// Adds `t`, oriented towards `outward` (towards F > 0).
+  void add(verify::Triangle t, const Point3& outward) {
+    const Point3 normal = cross(mesh_.positions[t[1]] - mesh_.positions[t[0]],
+                                mesh_.positions[t[2]] - mesh_.positions[t[0]]);
+    if (dot(normal, outward) < 0.0) std::swap(t[1], t[2]);
+    mesh_.complex.triangles.push_back(t);
+  }
+
+  /// The part of F = 0 in one tetrahedron: none, a triangle (one vertex on its own side) or
+  /// a quad as two triangles (two on each side); outward from the tetrahedron's own vertices.
+  void triangulate(const std::array<std::size_t, 4>& tet) {
+    std::vector<std::size_t> in, out;
+    for (const auto v : tet) (f_[v] < 0.0 ? in : out).push_back(v);
+    if (in.empty() || out.empty()) return;
+    Point3 mean_in{}, mean_out{};
+    for (const auto v : in) mean_in = mean_in + (1.0 / double(in.size())) * position(v);
+    for (const auto v : out) mean_out = mean_out + (1.0 / double(out.size())) * position(v);
+    const Point3 outward = mean_out - mean_in;
+    if (in.size() == 1 || out.size() == 1) {
+      const auto& lone = in.size() == 1 ? in : out;
+      const auto& rest = in.size() == 1 ? out : in;
+      add({crossing(lone[0], rest[0]), crossing(lone[0], rest[1]), crossing(lone[0], rest[2])},
+          outward);
+    } else {
+      const auto q0 = crossing(in[0], out[0]), q1 = crossing(in[0], out[1]),
+                 q2 = crossing(in[1], out[1]), q3 = crossing(in[1], out[0]);
+      add({q0, q1, q2}, outward);
+      add({q0, q2, q3}, outward);
+    }
+  }
+
+  const ImplicitSurface& surface_;
+  const Point3 lo_;
+  const double h_;
+  const std::array<std::size_t, 3> n_;
+  std::vector<double> f_;  ///< F at the grid nodes
+  ReferenceMesh mesh_;
+  std::unordered_map<std::uint64_t, verify::VertexId> edge_vertex_;
+};
+
+}  // namespace
+
 ReferenceMesh ImplicitSurface::reference_mesh(std::size_t resolution) const {
   if (resolution < 8) {
     throw InputError(def_.name + ": reference mesh resolution must be at least 8, got " +
@@ -106,79 +213,7 @@ ReferenceMesh ImplicitSurface::reference_mesh(std::size_t resolution) const {
   for (int d = 0; d < 3; ++d) {
     n[d] = std::max<std::size_t>(2, static_cast<std::size_t>(std::ceil((hi[d] - lo[d]) / h)));
   }
-  const auto node = [&](std::size_t i, std::size_t j, std::size_t k) {
-    return (i * (n[1] + 1) + j) * (n[2] + 1) + k;
-  };
-  const auto position = [&](std::size_t index) {
-    const std::size_t k = index % (n[2] + 1);
-    const std::size_t j = (index / (n[2] + 1)) % (n[1] + 1);
-    const std::size_t i = index / ((n[1] + 1) * (n[2] + 1));
-    return Point3{lo[0] + h * static_cast<double>(i), lo[1] + h * static_cast<double>(j),
-                  lo[2] + h * static_cast<double>(k)};
-  };
-  std::vector<double> f((n[0] + 1) * (n[1] + 1) * (n[2] + 1));
-  for (std::size_t index = 0; index < f.size(); ++index) {
-    f[index] = value(position(index));
-    if (f[index] == 0.0) f[index] = 1e-300;  // zeros count as outside
-  }
-  ReferenceMesh mesh;
-  std::unordered_map<std::uint64_t, verify::VertexId> edge_vertex;
-  const auto crossing = [&](std::size_t a, std::size_t b) {
-    const std::uint64_t key = (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
-    const auto it = edge_vertex.find(key);
-    if (it != edge_vertex.end()) return it->second;
-    const double t = f[a] / (f[a] - f[b]);
-    const Point3 x = position(a) + t * (position(b) - position(a));
-    mesh.positions.push_back(project(x));
-    const auto id = static_cast<verify::VertexId>(mesh.positions.size() - 1);
-    edge_vertex.emplace(key, id);
-    return id;
-  };
-  // Outward (towards F > 0) orientation from the tetrahedron's own vertices.
-  const auto add = [&](verify::Triangle t, const Point3& outward) {
-    const Point3 normal = cross(mesh.positions[t[1]] - mesh.positions[t[0]],
-                                mesh.positions[t[2]] - mesh.positions[t[0]]);
-    if (dot(normal, outward) < 0.0) std::swap(t[1], t[2]);
-    mesh.complex.triangles.push_back(t);
-  };
-  constexpr int kPermutations[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
-                                       {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  for (std::size_t i = 0; i < n[0]; ++i) {
-    for (std::size_t j = 0; j < n[1]; ++j) {
-      for (std::size_t k = 0; k < n[2]; ++k) {
-        for (const auto& perm : kPermutations) {
-          std::array<std::size_t, 4> tet{};
-          std::array<std::size_t, 3> c{i, j, k};
-          tet[0] = node(c[0], c[1], c[2]);
-          for (int step = 0; step < 3; ++step) {
-            ++c[static_cast<std::size_t>(perm[step])];
-            tet[static_cast<std::size_t>(step) + 1] = node(c[0], c[1], c[2]);
-          }
-          std::vector<std::size_t> in, out;
-          for (const auto v : tet) (f[v] < 0.0 ? in : out).push_back(v);
-          if (in.empty() || out.empty()) continue;
-          Point3 mean_in{}, mean_out{};
-          for (const auto v : in) mean_in = mean_in + (1.0 / double(in.size())) * position(v);
-          for (const auto v : out) mean_out = mean_out + (1.0 / double(out.size())) * position(v);
-          const Point3 outward = mean_out - mean_in;
-          if (in.size() == 1 || out.size() == 1) {
-            const auto& lone = in.size() == 1 ? in : out;
-            const auto& rest = in.size() == 1 ? out : in;
-            add({crossing(lone[0], rest[0]), crossing(lone[0], rest[1]),
-                 crossing(lone[0], rest[2])},
-                outward);
-          } else {
-            const auto q0 = crossing(in[0], out[0]), q1 = crossing(in[0], out[1]),
-                       q2 = crossing(in[1], out[1]), q3 = crossing(in[1], out[0]);
-            add({q0, q1, q2}, outward);
-            add({q0, q2, q3}, outward);
-          }
-        }
-      }
-    }
-  }
-  mesh.complex.vertex_count = mesh.positions.size();
-  return mesh;
+  return MarchingTetrahedra(*this, lo, h, n).run();
 }
 
 }  // namespace isopeel::generators
