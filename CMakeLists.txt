@@ -36,6 +36,7 @@ endif()
 add_subdirectory(verify)
 add_subdirectory(generators)
 add_subdirectory(reference)
+add_subdirectory(audit)
 add_subdirectory(cli)
 if(ISOPEEL_BUILD_TESTS)
   add_subdirectory(property_tests)
@@ -48,8 +49,9 @@ if(ISOPEEL_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
-# Installation: headers, the three libraries, the CLI and a package config so that
-# `find_package(isopeel)` gives isopeel::verify, isopeel::generators, isopeel::reference.
+# Installation: headers, the four libraries, the CLI and a package config so that
+# `find_package(isopeel)` gives isopeel::verify, isopeel::generators, isopeel::reference,
+# isopeel::audit.
 include(CMakePackageConfigHelpers)
 install(EXPORT isopeelTargets NAMESPACE isopeel:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/isopeel)
 configure_package_config_file(cmake/isopeelConfig.cmake.in

@@ -9,21 +9,9 @@ add_executable(isopeel
   src/sample_command.cpp
   src/sequence_command.cpp
   src/conditions_command.cpp
-  src/audit/audit_case.cpp
-  src/audit/builtin_reconstructors.cpp
-  src/audit/case_result.cpp
-  src/audit/command_template.cpp
-  src/audit/external_reconstructor.cpp
-  src/audit/peel_reconstruction.cpp
-  src/audit/point_counts.cpp
-  src/audit/process.cpp
-  src/audit/report.cpp
-  src/audit/runner.cpp
-  src/audit/sampling.cpp
-  src/audit/verdict.cpp
 )
 isopeel_target_defaults(isopeel)
 target_compile_definitions(isopeel PRIVATE ISOPEEL_VERSION="${PROJECT_VERSION}")
 target_link_libraries(isopeel PRIVATE isopeel::verify isopeel::generators isopeel::reference
-                                      CLI11::CLI11)
+                                      isopeel::audit CLI11::CLI11)
 install(TARGETS isopeel RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

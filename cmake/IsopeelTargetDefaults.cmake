@@ -20,7 +20,7 @@ function(isopeel_target_defaults target)
   endif()
 endfunction()
 
-# isopeel_library(<name> SOURCES ... ) — one of the three libraries: target isopeel_<name>,
+# isopeel_library(<name> SOURCES ... ) — one of the four libraries: target isopeel_<name>,
 # alias isopeel::<name>, headers under <name>/include, exported for find_package(isopeel).
 function(isopeel_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})

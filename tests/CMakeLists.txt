@@ -16,21 +16,17 @@ isopeel_gtest(cli_tests LABELS cli SOURCES
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(cli_tests isopeel)
 
-# isopeel audit: the executable with fake external reconstructors (tests/audit/*.sh), and the
-# audit's parsing pieces compiled in directly (they live in cli/src/audit/, not in a library).
+# isopeel audit as a user runs it, with fake external reconstructors (tests/audit/*.sh); the
+# library's unit tests are in audit/tests/.
 isopeel_gtest(audit_tests LABELS cli SOURCES
   cli_runner.cpp
   audit_test.cpp
-  ../cli/src/audit/audit_case.cpp
-  ../cli/src/audit/command_template.cpp
-  ../cli/src/audit/point_counts.cpp
-  ../cli/src/audit/process.cpp
   LIBS isopeel::verify)
 target_include_directories(audit_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(audit_tests PRIVATE ISOPEEL_AUDIT_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/audit")
 add_dependencies(audit_tests isopeel)
 
-# The installed package works for a consumer (find_package(isopeel), three targets).
+# The installed package works for a consumer (find_package(isopeel), four targets).
 # A sanitized build installs sanitized static libraries, so the consumer links the runtimes.
 set(_consumer_link_flags "")
 if(ISOPEEL_SANITIZE)

@@ -1,33 +1,23 @@
 /// `isopeel audit` as a user runs it (fake external reconstructors from tests/audit/, PEEL on
-/// an easy recipe, resuming), plus unit tests of the audit's parsing pieces.
+/// an easy recipe, resuming); the library's unit tests are in audit/tests/.
 /// The fake reconstructors ignore their input, so the expected "found" numbers come from
 /// their fixed meshes (constructions stated in each script); the expected "truth" numbers
 /// come from the surfaces' constructions (Möbius band: one half-twisted strip, χ = 0, one
 /// boundary loop, non-orientable; disk: χ = 1, one boundary loop, orientable).
 
-#include <chrono>
-#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
-#include <thread>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <isopeel/verify/errors.hpp>
-
-#include "../cli/src/audit/audit_case.hpp"
-#include "../cli/src/audit/command_template.hpp"
-#include "../cli/src/audit/point_counts.hpp"
-#include "../cli/src/audit/process.hpp"
 #include "cli_config.hpp"
 #include "cli_runner.hpp"
 
 using isopeel::tests::isopeel_executable;
 using isopeel::tests::run_command;
-namespace audit = isopeel::cli::audit;
 namespace fs = std::filesystem;
 
 namespace {
@@ -168,8 +158,9 @@ TEST(AuditExternal, MemoryLimitAppliesToTheChild) {
   EXPECT_EQ(case_of(read_json(out / "audit.json"), templ).at("failure"), "crash");
 }
 
-// sleeper.sh waits on a background `sleep 60`; the timeout must kill both (the group).
-TEST(AuditExternal, TimeoutKillsTheWholeProcessGroup) {
+// sleeper.sh waits on a background `sleep 60`; the case must be reported as a timeout (that
+// the whole group dies is audit/tests/process_test.cpp's check).
+TEST(AuditExternal, TimeoutIsReportedAsSuch) {
   const auto out = fresh_folder("timeout");
   const auto templ = fake("sleeper.sh");
   const auto r = run_command(audit_command(
@@ -177,29 +168,6 @@ TEST(AuditExternal, TimeoutKillsTheWholeProcessGroup) {
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const auto c = case_of(read_json(out / "audit.json"), templ);
   EXPECT_EQ(c.at("failure"), "timeout");
-  // Direct check of the group kill with run_process: the grandchild writes its pid first.
-  const auto pid_file = out / "pid";
-  const auto result = audit::run_process(
-      {"sh", "-c", "sleep 60 & echo $! > '" + pid_file.string() + "'; wait"},
-      {.timeout_seconds = 0.5, .address_space_bytes = 0, .cpu_seconds = 0}, out / "log");
-  EXPECT_TRUE(result.timed_out);
-  std::ifstream in(pid_file);
-  long pid = 0;
-  ASSERT_TRUE(in >> pid);
-  // SIGKILL is delivered asynchronously: right after the kill the process may still show as
-  // running ("R") until it is scheduled to die. So wait up to 5 s (the unkilled sleep would
-  // live 60 s) for it to be gone (ESRCH) or a zombie waiting for its new parent to reap it.
-  const auto state_of = [&] {
-    std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
-    std::string ignored, name, state;
-    return (stat >> ignored >> name >> state) ? state : std::string("gone");
-  };
-  std::string state = state_of();
-  for (int i = 0; i < 100 && state != "gone" && state != "Z"; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    state = state_of();
-  }
-  EXPECT_TRUE(state == "gone" || state == "Z") << "sleep " << pid << " survived: " << state;
 }
 
 // A report folder whose name is a shell command must stay a file name: no shell runs.
@@ -305,62 +273,4 @@ TEST(AuditCli, BadInputExitsTwoWithAMessageAndNoReport) {
     f << R"([{"surface": "disk", "count": 100}])";
   }
   expect_bad("--recipes " + quote((out / "bad.json").string()), "count");
-}
-
-// ---- unit tests of the parsing pieces (expected values by the documented rules) ----
-
-TEST(AuditPointCounts, SuffixesScaleByPowersOfTen) {
-  EXPECT_EQ(audit::parse_point_count("2k", "--n"), 2000U);
-  EXPECT_EQ(audit::parse_point_count("10K", "--n"), 10000U);
-  EXPECT_EQ(audit::parse_point_count("1.5M", "--n"), 1500000U);
-  EXPECT_EQ(audit::parse_point_count("50000", "--n"), 50000U);
-  EXPECT_EQ(audit::parse_point_counts("2k,10k,50k", "--n"),
-            (std::vector<std::size_t>{2000, 10000, 50000}));
-  for (const char* bad : {"", "k", "1.2.3k", "1e3", "-5", "3", "1.0005k", "2k,", "inf"}) {
-    EXPECT_THROW((void)audit::parse_point_counts(bad, "--n"), isopeel::InputError) << bad;
-  }
-}
-
-TEST(AuditCommandTemplate, SplitsLikeAShellAndSubstitutesInsideWords) {
-  const auto t =
-      audit::parse_command_template(R"(my\ tool -x 'a b' "c \"d\"" --in={in} {out}.ply)");
-  EXPECT_EQ(t.words, (std::vector<std::string>{"my tool", "-x", "a b", "c \"d\"", "--in={in}",
-                                               "{out}.ply"}));
-  EXPECT_EQ(t.output_extension, ".ply");
-  const auto argv = audit::instantiate(t, "/w d/points.xyz", "/w d/mesh.ply");
-  EXPECT_EQ(argv[4], "--in=/w d/points.xyz");
-  EXPECT_EQ(argv[5], "/w d/mesh.ply");
-  // Default extension, and a path containing a placeholder's text is not substituted again.
-  const auto u = audit::parse_command_template("tool {in} {out}");
-  EXPECT_EQ(u.output_extension, ".off");
-  EXPECT_EQ(audit::instantiate(u, "/{out}/p.xyz", "/m.off"),
-            (std::vector<std::string>{"tool", "/{out}/p.xyz", "/m.off"}));
-  // Shell metacharacters are ordinary characters.
-  EXPECT_EQ(audit::parse_command_template("a;b {in} {out} | c").words,
-            (std::vector<std::string>{"a;b", "{in}", "{out}", "|", "c"}));
-  EXPECT_THROW((void)audit::parse_command_template("tool {in}"), isopeel::InputError);
-  EXPECT_THROW((void)audit::parse_command_template("tool '{in} {out}"), isopeel::InputError);
-  EXPECT_THROW((void)audit::parse_command_template("tool {in} {out}\\"), isopeel::InputError);
-}
-
-// derived_seed depends on the recipe and the index only (its documented definition), so
-// adding recipes never changes the samples of the others.
-TEST(AuditSeeds, DerivedSeedsDependOnlyOnTheRecipeAndIndex) {
-  const audit::Recipe a{"moebius", 2000, "poisson", std::nullopt};
-  const audit::Recipe b{"annulus", 2000, "poisson", std::nullopt};
-  const auto alone = audit::expand_cases({b}, 3);
-  const auto together = audit::expand_cases({a, b}, 3);
-  ASSERT_EQ(together.size(), 6U);
-  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(together[3 + i].seed, alone[i].seed);
-  EXPECT_NE(together[0].seed, together[1].seed);
-  EXPECT_NE(together[0].seed, together[3].seed);
-  const audit::Recipe fixed{"disk", 100, "poisson", 7};
-  const auto cases = audit::expand_cases({fixed}, 5);
-  ASSERT_EQ(cases.size(), 1U);
-  EXPECT_EQ(cases[0].seed, 7U);
-}
-
-TEST(AuditSurfaceList, CommasInsideASpecStayInTheSpec) {
-  EXPECT_EQ(audit::split_surface_list("band:twists=3,scale=2,moebius,sphere-holes:holes=3"),
-            (std::vector<std::string>{"band:twists=3,scale=2", "moebius", "sphere-holes:holes=3"}));
 }

@@ -1,6 +1,6 @@
 # cmake -P script: installs the build tree BUILD_DIR into a fresh prefix, then configures,
 # builds and runs docs/examples/consumer against it — proof that find_package(isopeel) gives
-# the three targets and that a consumer compiles and links with them.
+# the four targets and that a consumer compiles and links with them.
 foreach(var BUILD_DIR SOURCE_DIR WORK_DIR)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "install_consumer.cmake needs -D${var}=...")

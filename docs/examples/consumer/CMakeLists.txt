@@ -4,7 +4,7 @@ cmake_minimum_required(VERSION 3.25)
 project(isopeel_consumer LANGUAGES CXX)
 
 find_package(isopeel REQUIRED)
-foreach(target isopeel::verify isopeel::generators isopeel::reference)
+foreach(target isopeel::verify isopeel::generators isopeel::reference isopeel::audit)
   if(NOT TARGET ${target})
     message(FATAL_ERROR "find_package(isopeel) did not provide ${target}")
   endif()

@@ -6,7 +6,7 @@
 
 #include <isopeel/verify/complex.hpp>
 
-namespace isopeel::cli::audit {
+namespace isopeel::audit {
 
 /// PEEL at its defaults (paper §3.4, §5): reference::alpha_complex at α = 6 × the largest
 /// nearest-neighbour distance, then reference::peel in the top-down order (no sequence
@@ -15,4 +15,4 @@ namespace isopeel::cli::audit {
 /// Complexity: that of alpha_complex (expected O(n log n)) plus peel (O(T log T)).
 [[nodiscard]] verify::TriangleComplex peel_reconstruction(const std::vector<Point3>& points);
 
-}  // namespace isopeel::cli::audit
+}  // namespace isopeel::audit

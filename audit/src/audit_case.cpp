@@ -1,14 +1,13 @@
-#include "audit_case.hpp"
 #include <fstream>
 #include <iterator>
 
 #include <nlohmann/json.hpp>
 
+#include <isopeel/audit/audit_case.hpp>
+#include <isopeel/audit/point_counts.hpp>
 #include <isopeel/verify/errors.hpp>
 
-#include "point_counts.hpp"
-
-namespace isopeel::cli::audit {
+namespace isopeel::audit {
 
 namespace {
 
@@ -128,4 +127,4 @@ std::vector<Recipe> read_recipes(const std::filesystem::path& path) {
   return recipes;
 }
 
-}  // namespace isopeel::cli::audit
+}  // namespace isopeel::audit

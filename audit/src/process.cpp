@@ -1,4 +1,3 @@
-#include "process.hpp"
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -11,7 +10,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-namespace isopeel::cli::audit {
+#include <isopeel/audit/process.hpp>
+
+namespace isopeel::audit {
 
 namespace {
 
@@ -126,4 +127,4 @@ ProcessResult run_process(const std::vector<std::string>& argv, const ProcessLim
   return result;
 }
 
-}  // namespace isopeel::cli::audit
+}  // namespace isopeel::audit

@@ -1,14 +1,13 @@
-#include "sampling.hpp"
 #include <cmath>
 #include <string>
 
+#include <isopeel/audit/sampling.hpp>
+#include <isopeel/audit/verdict.hpp>
 #include <isopeel/generators/catalog.hpp>
 #include <isopeel/generators/sampler.hpp>
 #include <isopeel/verify/errors.hpp>
 
-#include "verdict.hpp"
-
-namespace isopeel::cli::audit {
+namespace isopeel::audit {
 
 namespace {
 
@@ -56,4 +55,4 @@ PreparedSample prepare_sample(const AuditCase& audit_case) {
   return prepared;
 }
 
-}  // namespace isopeel::cli::audit
+}  // namespace isopeel::audit

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace isopeel::cli::audit {
+namespace isopeel::audit {
 
 /// One line of the audit plan: a catalogue surface (generators' make_surface spec, e.g.
 /// "band:twists=3"), a requested point count, a sampler name ("poisson", "uniform",
@@ -59,4 +59,4 @@ struct AuditCase {
 /// (a piece containing '=' but no ':' continues the previous spec).
 [[nodiscard]] std::vector<std::string> split_surface_list(const std::string& text);
 
-}  // namespace isopeel::cli::audit
+}  // namespace isopeel::audit

@@ -9,9 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "audit_case.hpp"
+#include <isopeel/audit/audit_case.hpp>
 
-namespace isopeel::cli::audit {
+namespace isopeel::audit {
 
 /// Why a case did not match, in the order they are decided: a reconstructor that crashed,
 /// timed out, wrote nothing or wrote garbage never gets a topology; one whose mesh is not a
@@ -70,4 +70,4 @@ struct CaseResult {
 /// Reads back to_json's output. \throws InputError (naming `source`) on a malformed object.
 [[nodiscard]] CaseResult case_result_from_json(const nlohmann::json& json, std::string_view source);
 
-}  // namespace isopeel::cli::audit
+}  // namespace isopeel::audit

@@ -1,9 +1,9 @@
-#include "command_template.hpp"
 #include <cctype>
 
+#include <isopeel/audit/command_template.hpp>
 #include <isopeel/verify/errors.hpp>
 
-namespace isopeel::cli::audit {
+namespace isopeel::audit {
 
 namespace {
 
@@ -121,4 +121,4 @@ std::vector<std::string> instantiate(const CommandTemplate& templ,
   return argv;
 }
 
-}  // namespace isopeel::cli::audit
+}  // namespace isopeel::audit

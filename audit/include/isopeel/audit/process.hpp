@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace isopeel::cli::audit {
+namespace isopeel::audit {
 
 /// Limits applied to the child (setrlimit before exec) and by the parent (wall clock).
 struct ProcessLimits {
@@ -43,4 +43,4 @@ struct ProcessResult {
 /// "SIGSEGV" for 11 etc.; "signal N" for others.
 [[nodiscard]] std::string signal_name(int signal);
 
-}  // namespace isopeel::cli::audit
+}  // namespace isopeel::audit

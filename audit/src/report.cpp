@@ -1,4 +1,3 @@
-#include "report.hpp"
 #include <algorithm>
 #include <fstream>
 #include <iomanip>
@@ -10,10 +9,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <isopeel/audit/report.hpp>
 #include <isopeel/verify/atomic_file.hpp>
 #include <isopeel/verify/errors.hpp>
 
-namespace isopeel::cli::audit {
+namespace isopeel::audit {
 
 namespace {
 
@@ -330,4 +330,4 @@ std::vector<CaseResult> read_previous_results(const std::filesystem::path& folde
   return results;
 }
 
-}  // namespace isopeel::cli::audit
+}  // namespace isopeel::audit

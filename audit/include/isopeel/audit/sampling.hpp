@@ -4,12 +4,11 @@
 
 #include <vector>
 
+#include <isopeel/audit/audit_case.hpp>
+#include <isopeel/audit/case_result.hpp>
 #include <isopeel/verify/complex.hpp>
 
-#include "audit_case.hpp"
-#include "case_result.hpp"
-
-namespace isopeel::cli::audit {
+namespace isopeel::audit {
 
 /// The points given to every reconstructor of a case, and what they must reconstruct.
 struct PreparedSample {
@@ -28,4 +27,4 @@ void check_recipe(const Recipe& recipe);
 /// \throws InputError (bad recipe) or whatever the generator throws.
 [[nodiscard]] PreparedSample prepare_sample(const AuditCase& audit_case);
 
-}  // namespace isopeel::cli::audit
+}  // namespace isopeel::audit

@@ -1,10 +1,10 @@
-#include "point_counts.hpp"
 #include <cmath>
 #include <string>
 
+#include <isopeel/audit/point_counts.hpp>
 #include <isopeel/verify/errors.hpp>
 
-namespace isopeel::cli::audit {
+namespace isopeel::audit {
 
 std::size_t parse_point_count(std::string_view text, std::string_view option) {
   const auto fail = [&](const std::string& why) -> std::size_t {
@@ -63,4 +63,4 @@ std::vector<std::size_t> parse_point_counts(std::string_view text, std::string_v
   return counts;
 }
 
-}  // namespace isopeel::cli::audit
+}  // namespace isopeel::audit

@@ -10,12 +10,11 @@
 #include <string>
 #include <vector>
 
+#include <isopeel/audit/case_result.hpp>
+#include <isopeel/audit/process.hpp>
 #include <isopeel/verify/complex.hpp>
 
-#include "case_result.hpp"
-#include "process.hpp"
-
-namespace isopeel::cli::audit {
+namespace isopeel::audit {
 
 /// What one run produced. When `complex` is set, `failure` is None and the verdict is still
 /// to be made against the truth (verdict.hpp).
@@ -56,4 +55,4 @@ class Reconstructor {
 /// \throws InputError for a template that does not parse.
 [[nodiscard]] std::unique_ptr<Reconstructor> make_reconstructor(const std::string& spec);
 
-}  // namespace isopeel::cli::audit
+}  // namespace isopeel::audit

@@ -1,16 +1,15 @@
-#include "external_reconstructor.hpp"
 #include <cstring>
 #include <fstream>
 #include <string>
 
+#include <isopeel/audit/command_template.hpp>
+#include <isopeel/audit/external_reconstructor.hpp>
 #include <isopeel/verify/errors.hpp>
 #include <isopeel/verify/mesh_reader.hpp>
 #include <isopeel/verify/point_io.hpp>
 #include <isopeel/verify/polygon_mesh.hpp>
 
-#include "command_template.hpp"
-
-namespace isopeel::cli::audit {
+namespace isopeel::audit {
 
 namespace {
 
@@ -102,4 +101,4 @@ std::unique_ptr<Reconstructor> make_external_reconstructor(const std::string& co
   return std::make_unique<ExternalReconstructor>(parse_command_template(command_template));
 }
 
-}  // namespace isopeel::cli::audit
+}  // namespace isopeel::audit

@@ -16,7 +16,7 @@
 #include <string_view>
 #include <vector>
 
-namespace isopeel::cli::audit {
+namespace isopeel::audit {
 
 /// A parsed template: words with placeholders still in them, and the mesh extension.
 struct CommandTemplate {
@@ -39,4 +39,4 @@ struct CommandTemplate {
                                                    const std::filesystem::path& input,
                                                    const std::filesystem::path& output);
 
-}  // namespace isopeel::cli::audit
+}  // namespace isopeel::audit

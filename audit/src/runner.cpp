@@ -1,4 +1,3 @@
-#include "runner.hpp"
 #include <algorithm>
 #include <atomic>
 #include <exception>
@@ -8,11 +7,11 @@
 #include <optional>
 #include <thread>
 
+#include <isopeel/audit/runner.hpp>
+#include <isopeel/audit/verdict.hpp>
 #include <isopeel/verify/topology.hpp>
 
-#include "verdict.hpp"
-
-namespace isopeel::cli::audit {
+namespace isopeel::audit {
 
 namespace {
 
@@ -146,4 +145,4 @@ std::vector<CaseResult> run_cases(const std::vector<AuditCase>& cases,
   return out;
 }
 
-}  // namespace isopeel::cli::audit
+}  // namespace isopeel::audit

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "case_result.hpp"
+#include <isopeel/audit/case_result.hpp>
 
-namespace isopeel::cli::audit {
+namespace isopeel::audit {
 
 /// One line of the summary: a reconstructor on a surface, over every n, sampler and seed.
 struct SummaryRow {
@@ -47,4 +47,4 @@ void write_reports(const std::filesystem::path& folder, const std::vector<CaseRe
 /// \throws InputError naming the file when it exists but is not an audit.json of version 1.
 [[nodiscard]] std::vector<CaseResult> read_previous_results(const std::filesystem::path& folder);
 
-}  // namespace isopeel::cli::audit
+}  // namespace isopeel::audit

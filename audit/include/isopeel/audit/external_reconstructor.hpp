@@ -5,9 +5,9 @@
 #include <memory>
 #include <string>
 
-#include "reconstructor.hpp"
+#include <isopeel/audit/reconstructor.hpp>
 
-namespace isopeel::cli::audit {
+namespace isopeel::audit {
 
 /// The reconstructor for `command_template` (command_template.hpp). A run: the points are
 /// written to `<work_dir>/points.xyz` (verify's write_points, max_digits10); the argv is the
@@ -24,4 +24,4 @@ namespace isopeel::cli::audit {
 [[nodiscard]] std::unique_ptr<Reconstructor> make_external_reconstructor(
     const std::string& command_template);
 
-}  // namespace isopeel::cli::audit
+}  // namespace isopeel::audit

@@ -1,10 +1,10 @@
-#include "peel_reconstruction.hpp"
+#include <isopeel/audit/peel_reconstruction.hpp>
 #include <utility>
 
 #include <isopeel/reference/alpha_complex.hpp>
 #include <isopeel/reference/peel.hpp>
 
-namespace isopeel::cli::audit {
+namespace isopeel::audit {
 
 verify::TriangleComplex peel_reconstruction(const std::vector<Point3>& points) {
   reference::AlphaComplexOptions alpha_options;
@@ -17,4 +17,4 @@ verify::TriangleComplex peel_reconstruction(const std::vector<Point3>& points) {
   return std::move(result.surface);
 }
 
-}  // namespace isopeel::cli::audit
+}  // namespace isopeel::audit

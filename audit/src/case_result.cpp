@@ -1,10 +1,10 @@
-#include "case_result.hpp"
 #include <array>
 #include <utility>
 
+#include <isopeel/audit/case_result.hpp>
 #include <isopeel/verify/errors.hpp>
 
-namespace isopeel::cli::audit {
+namespace isopeel::audit {
 
 namespace {
 
@@ -107,4 +107,4 @@ CaseResult case_result_from_json(const nlohmann::json& j, std::string_view sourc
   }
 }
 
-}  // namespace isopeel::cli::audit
+}  // namespace isopeel::audit

@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-namespace isopeel::cli::audit {
+namespace isopeel::audit {
 
 /// Parses one point count: a decimal number, optionally with a fractional part, followed by
 /// an optional suffix k/K (× 10³) or m/M (× 10⁶). The value must be a whole number ≥ 4 after
@@ -20,4 +20,4 @@ namespace isopeel::cli::audit {
 [[nodiscard]] std::vector<std::size_t> parse_point_counts(std::string_view text,
                                                           std::string_view option);
 
-}  // namespace isopeel::cli::audit
+}  // namespace isopeel::audit

@@ -5,14 +5,13 @@
 #include <exception>
 #include <utility>
 
+#include <isopeel/audit/external_reconstructor.hpp>
+#include <isopeel/audit/peel_reconstruction.hpp>
+#include <isopeel/audit/reconstructor.hpp>
 #include <isopeel/reference/advancing_front.hpp>
 #include <isopeel/reference/scale_space.hpp>
 
-#include "external_reconstructor.hpp"
-#include "peel_reconstruction.hpp"
-#include "reconstructor.hpp"
-
-namespace isopeel::cli::audit {
+namespace isopeel::audit {
 
 namespace {
 
@@ -72,4 +71,4 @@ std::unique_ptr<Reconstructor> make_reconstructor(const std::string& spec) {
   return make_external_reconstructor(spec);
 }
 
-}  // namespace isopeel::cli::audit
+}  // namespace isopeel::audit

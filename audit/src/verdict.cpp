@@ -1,8 +1,8 @@
-#include "verdict.hpp"
+#include <isopeel/audit/verdict.hpp>
 
 #include <isopeel/verify/errors.hpp>
 
-namespace isopeel::cli::audit {
+namespace isopeel::audit {
 
 namespace {
 
@@ -67,4 +67,4 @@ Verdict judge(const nlohmann::json& found_report, const TopologySummary& expecte
   return v;
 }
 
-}  // namespace isopeel::cli::audit
+}  // namespace isopeel::audit

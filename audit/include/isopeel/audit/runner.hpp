@@ -9,13 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "audit_case.hpp"
-#include "case_result.hpp"
-#include "process.hpp"
-#include "reconstructor.hpp"
-#include "sampling.hpp"
+#include <isopeel/audit/audit_case.hpp>
+#include <isopeel/audit/case_result.hpp>
+#include <isopeel/audit/process.hpp>
+#include <isopeel/audit/reconstructor.hpp>
+#include <isopeel/audit/sampling.hpp>
 
-namespace isopeel::cli::audit {
+namespace isopeel::audit {
 
 /// How to run.
 struct RunnerOptions {
@@ -45,4 +45,4 @@ using SampleSource = std::function<PreparedSample(const AuditCase&)>;
     const std::set<std::string>& skip, const RunnerOptions& options,
     const SampleSource& sample_source, const ProgressCallback& progress);
 
-}  // namespace isopeel::cli::audit
+}  // namespace isopeel::audit

@@ -6,9 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "case_result.hpp"
+#include <isopeel/audit/case_result.hpp>
 
-namespace isopeel::cli::audit {
+namespace isopeel::audit {
 
 /// The five compared invariants read from a JSON object with verify's keys (verify's
 /// `to_json(TopologyReport)` or generators' `to_json(SurfaceTruth)`, which share them):
@@ -29,4 +29,4 @@ struct Verdict {
 /// counts of non-manifold edges and vertices when `found_report` has them).
 [[nodiscard]] Verdict judge(const nlohmann::json& found_report, const TopologySummary& expected);
 
-}  // namespace isopeel::cli::audit
+}  // namespace isopeel::audit
