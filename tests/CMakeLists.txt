@@ -16,6 +16,12 @@ isopeel_gtest(cli_tests LABELS cli SOURCES
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(cli_tests isopeel)
 
+# The exit status of an escaping exception (cli/src/exit_codes.hpp, header-only).
+isopeel_gtest(exit_status_tests LABELS cli SOURCES
+  exit_status_test.cpp
+  LIBS isopeel::verify)
+target_include_directories(exit_status_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli/src)
+
 # isopeel audit as a user runs it, with fake external reconstructors (tests/audit/*.sh); the
 # library's unit tests are in audit/tests/.
 isopeel_gtest(audit_tests LABELS cli SOURCES

@@ -1,6 +1,12 @@
 #pragma once
 /// \file exit_codes.hpp
-/// The exit statuses every `isopeel` subcommand uses.
+/// The exit statuses every `isopeel` subcommand uses, and the status of an exception that
+/// escapes one.
+
+#include <exception>
+#include <string>
+
+#include <isopeel/verify/errors.hpp>
 
 namespace isopeel::cli {
 
@@ -11,5 +17,27 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitCheckFailed = 1;
 /// 2: bad input or usage (unreadable file, malformed data, bad option).
 inline constexpr int kExitBadInput = 2;
+/// 70 (EX_SOFTWARE of sysexits.h): an internal error, a bug of isopeel rather than of the
+/// input — a broken invariant (std::logic_error and its subclasses, e.g. a library
+/// precondition the CLI failed to check) or any other unexpected exception.
+inline constexpr int kExitInternalError = 70;
+
+/// How the CLI ends on an exception that escaped a subcommand.
+struct ErrorExit {
+  int status = kExitInternalError;
+  std::string message;  ///< one line, without the newline
+};
+
+/// InputError (bad input) → {kExitBadInput, "isopeel: <what>"}; any other exception →
+/// {kExitInternalError, "isopeel: internal error: <what> — please report this ..."}.
+[[nodiscard]] inline ErrorExit error_exit(const std::exception& error) {
+  if (dynamic_cast<const InputError*>(&error) != nullptr) {
+    return {kExitBadInput, std::string("isopeel: ") + error.what()};
+  }
+  return {kExitInternalError,
+          std::string("isopeel: internal error: ") + error.what() +
+              " — please report this, with the command line and its input files, as an issue "
+              "of the isopeel project"};
+}
 
 }  // namespace isopeel::cli

@@ -6,7 +6,6 @@
 #include <string>
 
 #include <isopeel/verify/allocator_policy.hpp>
-#include <isopeel/verify/errors.hpp>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
@@ -37,7 +36,9 @@ int run(int argc, char** argv) {
       "checks for meshes with boundary"};
   app.set_version_flag("--version", std::string("isopeel ") + ISOPEEL_VERSION);
   app.require_subcommand(1);
-  app.footer("Exit status: 0 ok, 1 a check failed, 2 bad input or usage.");
+  app.footer(
+      "Exit status: 0 ok, 1 a check failed, 2 bad input or usage, 70 internal error (a bug: "
+      "please report it).");
 
   CommandContext context;
   add_demo_command(app, context);
@@ -61,12 +62,10 @@ int run(int argc, char** argv) {
     const std::string path = command_path(app);
     std::cerr << path << ": " << e.what() << " (see '" << path << " --help')\n";
     return kExitBadInput;
-  } catch (const isopeel::InputError& e) {
-    std::cerr << "isopeel: " << e.what() << '\n';
-    return kExitBadInput;
   } catch (const std::exception& e) {
-    std::cerr << "isopeel: internal error: " << e.what() << '\n';
-    return kExitBadInput;
+    const auto outcome = error_exit(e);
+    std::cerr << outcome.message << '\n';
+    return outcome.status;
   }
   return context.exit_status;
 }
@@ -78,8 +77,9 @@ int main(int argc, char** argv) {
   try {
     return run(argc, argv);
   } catch (...) {
-    // Only reachable when reporting an error itself throws (std::bad_alloc building the
-    // message): nothing can be printed reliably then.
-    return isopeel::cli::kExitBadInput;
+    // Reached when something other than a std::exception is thrown, or when reporting an
+    // error itself throws (std::bad_alloc building the message): nothing can be printed
+    // reliably then.
+    return isopeel::cli::kExitInternalError;
   }
 }
