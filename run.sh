@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # isopeel's two entry points (see README.md):
-#   ./run.sh demo   install what is missing, build the release preset, run the demo
+#   ./run.sh demo   install what is missing, build the release `isopeel`, run the demo
 #   ./run.sh test   install what is missing, build the asan preset, run every test (ctest)
 #   ./run.sh deps   only install the missing Debian packages
 set -euo pipefail
@@ -30,10 +30,16 @@ deps() {
 
 jobs() { nproc 2>/dev/null || echo 2; }
 
+# build PRESET [TARGET...]: configure and build the preset (every target when none is given).
 build() {
   local preset=$1
+  shift
   cmake --preset "$preset" >/dev/null
-  cmake --build --preset "$preset" -j "$(jobs)"
+  if [ $# -eq 0 ]; then
+    cmake --build --preset "$preset" -j "$(jobs)"
+  else
+    cmake --build --preset "$preset" -j "$(jobs)" --target "$@"
+  fi
 }
 
 case "${1:-}" in
@@ -41,7 +47,7 @@ case "${1:-}" in
     deps ;;
   demo)
     deps
-    build release
+    build release isopeel  # the demo needs the executable only, not the tests
     exec build/release/cli/isopeel demo --output-dir "${ISOPEEL_DEMO_DIR:-build/demo}" ;;
   test)
     deps
