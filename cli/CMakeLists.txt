@@ -7,7 +7,11 @@ add_executable(isopeel
   src/audit_command.cpp
   src/verify_command.cpp
   src/sample_command.cpp
-  src/sequence_command.cpp
+  src/sequence/sequence.cpp
+  src/sequence/validate.cpp
+  src/sequence/compat.cpp
+  src/sequence/classify.cpp
+  src/sequence/canonical.cpp
   src/conditions_command.cpp
 )
 isopeel_target_defaults(isopeel)

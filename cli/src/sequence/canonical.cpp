@@ -1,0 +1,78 @@
+/// \file canonical.cpp
+/// `isopeel sequence canonical`: the canonical sequence of a known surface (paper §3.1),
+/// validated and compared with PEEL's top-down sequence.
+
+#include <sstream>
+
+#include <isopeel/generators/catalog.hpp>
+#include <isopeel/reference/canonical_sequence.hpp>
+#include <isopeel/reference/compatibility.hpp>
+#include <isopeel/reference/flatness.hpp>
+#include <isopeel/reference/peel.hpp>
+#include <isopeel/reference/sequence_io.hpp>
+#include <isopeel/reference/sequence_validation.hpp>
+
+#include "../exit_codes.hpp"
+#include "sequence.hpp"
+
+namespace isopeel::cli::sequence {
+
+namespace {
+
+int run_canonical(const Arguments& args, const CLI::App& cmd) {
+  const auto surface = generators::make_surface(args.surface);  // bad name: InputError first
+  Loaded l = load(args, cmd, "");
+  const auto& k = l.complex.complex;
+  const auto projection = [&](const Point3& x) {
+    const auto p = surface->closest_point(x);
+    return ref::SurfaceProjection{p.point, p.normal, p.on_boundary};
+  };
+  const auto canonical = ref::canonical_sequence(k, l.points, l.complex.alpha, projection);
+  ref::write_sequence(args.output, canonical.sequence);
+  const auto v = ref::replay_sequence(k, canonical.sequence);
+  ref::PeelSequence greedy = ref::peel(k, {ref::PeelOrder::TopDown, true}, l.points).sequence;
+  greedy.point_count = l.points.size();
+  greedy.points_hash = ref::points_hash(l.points);
+  greedy.alpha = l.complex.alpha;
+  const auto r = ref::compare_sequences(canonical.sequence, greedy, "canonical", "top-down");
+  const auto td = ref::top_down_steps(l.points, canonical.sequence, flatness_options(args));
+  Json j{{"alpha", l.complex.alpha},
+         {"surface", surface->name()},
+         {"steps", canonical.sequence.steps.size()},
+         {"boundary_projections", canonical.boundary_projections},
+         {"not_two_up_two_down", canonical.not_two_up_two_down},
+         {"top_down_steps", td.top_down},
+         {"validation", validation_json(v)},
+         {"compatible_with_top_down_peel", r.compatible},
+         {"incompatible_tets", r.witnesses.size()}};
+  std::ostringstream text;
+  text << "surface " << surface->name() << ", alpha " << real(l.complex.alpha) << "\n"
+       << "canonical sequence: " << canonical.sequence.steps.size() << " steps written to "
+       << args.output << " (" << canonical.boundary_projections
+       << " Voronoi vertices project to the boundary, " << canonical.not_two_up_two_down
+       << " break the two-up-two-down pattern, " << td.top_down << " steps top-down)\n"
+       << validation_text("canonical", v)
+       << "vs PEEL top-down: " << (r.compatible ? "compatible" : "INCOMPATIBLE") << " ("
+       << r.witnesses.size() << " tets at adjacent edges of " << r.peeled_by_both
+       << " peeled by both)\n";
+  emit(args, j, text.str());
+  return v.valid() && r.compatible ? kExitOk : kExitCheckFailed;
+}
+
+}  // namespace
+
+void add_canonical_subcommand(CLI::App& root, const std::shared_ptr<Arguments>& args,
+                              CommandContext& context) {
+  auto* canonical =
+      root.add_subcommand("canonical",
+                          "The canonical sequence (paper 3.1) from a known surface: written to -o, "
+                          "validated, and compared with PEEL's top-down sequence");
+  add_common_options(*canonical, *args);
+  canonical->add_option("--surface", args->surface, "surface spec, as `isopeel sample`")
+      ->required();
+  canonical->add_option("-o,--output", args->output, "the sequence file to write")->required();
+  canonical->callback(
+      [args, canonical, &context] { context.exit_status = run_canonical(*args, *canonical); });
+}
+
+}  // namespace isopeel::cli::sequence

@@ -1,0 +1,88 @@
+#pragma once
+/// \file sequence.hpp
+/// What the `isopeel sequence` subcommands share (one file per subcommand beside this one):
+/// their options, loading the points, sequences and C_α(P), and the report pieces.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <isopeel/reference/alpha_complex.hpp>
+#include <isopeel/reference/flatness.hpp>
+#include <isopeel/reference/sequence_io.hpp>
+#include <isopeel/reference/sequence_validation.hpp>
+
+#include "../commands.hpp"
+
+namespace isopeel::cli::sequence {
+
+using Json = nlohmann::json;
+namespace ref = isopeel::reference;
+
+/// The options of every subcommand, one object shared by all of them (only one runs).
+struct Arguments {
+  std::string points;
+  std::string sequence;
+  std::string sequence_b;
+  std::string output;
+  std::string surface;
+  double alpha_value = 0.0;
+  double threshold_degrees = 30.0;
+  bool json = false;
+};
+
+/// POINTS, --alpha, --threshold and --json on `cmd`, stored in `args`.
+void add_common_options(CLI::App& cmd, Arguments& args);
+
+/// "[a,b,c]" for a list of vertex ids.
+std::string ids(const auto& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + std::to_string(v[i]);
+  return s + "]";
+}
+
+/// `x` with max_digits10 digits (reads back bit-exact).
+[[nodiscard]] std::string real(double x);
+
+/// The points, a sequence checked against them (if a path is given), and C_α(P) with α from
+/// --alpha, else the sequence file (bit-exact), else PEEL's default 6 × max NN.
+struct Loaded {
+  std::vector<Point3> points;
+  std::optional<ref::PeelSequence> sequence;
+  ref::AlphaComplex complex;
+};
+
+/// Reads the sequence at `path` and checks that it was recorded on `points`.
+/// \throws InputError on a malformed file or other points.
+[[nodiscard]] ref::PeelSequence load_sequence(const std::string& path,
+                                              const std::vector<Point3>& points);
+
+/// Loads args.points, the sequence at `sequence` (none when empty) and C_α(P).
+[[nodiscard]] Loaded load(const Arguments& args, const CLI::App& cmd, const std::string& sequence);
+
+/// --threshold in radians. \throws InputError outside (0, 90) degrees.
+[[nodiscard]] ref::FlatnessOptions flatness_options(const Arguments& args);
+
+/// A replay's report as JSON: valid, applied steps, counts before and after, first invalid.
+[[nodiscard]] Json validation_json(const ref::SequenceValidation& v);
+
+/// A replay's report as text, under the sequence's `name`.
+[[nodiscard]] std::string validation_text(const std::string& name,
+                                          const ref::SequenceValidation& v);
+
+/// Prints `j` with --json, else `text`.
+void emit(const Arguments& args, const Json& j, const std::string& text);
+
+void add_validate_subcommand(CLI::App& root, const std::shared_ptr<Arguments>& args,
+                             CommandContext& context);
+void add_compat_subcommand(CLI::App& root, const std::shared_ptr<Arguments>& args,
+                           CommandContext& context);
+void add_classify_subcommand(CLI::App& root, const std::shared_ptr<Arguments>& args,
+                             CommandContext& context);
+void add_canonical_subcommand(CLI::App& root, const std::shared_ptr<Arguments>& args,
+                              CommandContext& context);
+
+}  // namespace isopeel::cli::sequence
