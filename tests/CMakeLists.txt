@@ -27,7 +27,7 @@ target_include_directories(exit_status_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli/s
 isopeel_gtest(audit_tests LABELS cli SOURCES
   cli_runner.cpp
   audit_test.cpp
-  LIBS isopeel::verify)
+  LIBS isopeel::audit)
 target_include_directories(audit_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(audit_tests PRIVATE ISOPEEL_AUDIT_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/audit")
 add_dependencies(audit_tests isopeel)

@@ -13,11 +13,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <isopeel/audit/audit_case.hpp>
+
 #include "cli_config.hpp"
 #include "cli_runner.hpp"
 
 using isopeel::tests::isopeel_executable;
 using isopeel::tests::run_command;
+namespace audit = isopeel::audit;
 namespace fs = std::filesystem;
 
 namespace {

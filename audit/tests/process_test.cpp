@@ -22,7 +22,6 @@ TEST(AuditProcess, TimeoutKillsTheWholeProcessGroup) {
   fs::remove_all(out);
   fs::create_directories(out);
   const auto pid_file = out / "pid";
-  const auto pid_file = out / "pid";
   const auto result = audit::run_process(
       {"sh", "-c", "sleep 60 & echo $! > '" + pid_file.string() + "'; wait"},
       {.timeout_seconds = 0.5, .address_space_bytes = 0, .cpu_seconds = 0}, out / "log");

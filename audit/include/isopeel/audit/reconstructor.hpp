@@ -1,7 +1,8 @@
 #pragma once
 /// \file reconstructor.hpp
 /// A surface reconstructor as the audit sees it: points in, a triangle complex (or a
-/// failure) out. Built-in ones run in-process; external ones are commands (external.hpp).
+/// failure) out. Built-in ones run in-process; external ones are commands
+/// (external_reconstructor.hpp).
 
 #include <filesystem>
 #include <functional>
