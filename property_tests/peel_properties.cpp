@@ -37,7 +37,7 @@ RC_GTEST_PROP(Peeling, EverySinglePeelKeepsEulerCharacteristicAndHomology,
   auto peeled = k.complex;
   std::size_t peels = 0;
   random_peel(peeled, sample.points, RandomOrder::Anything, order_seed,
-              [&](const reference::SimplicialComplex3& now) {
+              [&](const reference::PeelableComplex& now) {
                 ++peels;
                 RC_ASSERT(now.euler_characteristic() == chi);
                 RC_ASSERT(verify::betti_numbers_mod2(alive_simplices(now)) == betti);
@@ -57,7 +57,7 @@ RC_GTEST_PROP(Proposition2, CompatibleCompleteSequencesGiveTopologicallyEqualOut
   const auto sample = generators::sample(recipe);
   RC_PRE(sample.points.size() >= 20);
   const auto k = complex_of(sample.points);
-  const auto none = [](const reference::SimplicialComplex3&) {};
+  const auto none = [](const reference::PeelableComplex&) {};
   auto ka = k.complex;
   auto kb = k.complex;
   const auto a = as_sequence(
@@ -96,7 +96,7 @@ RC_GTEST_PROP(Proposition6and7, InWindowTetsAreTwoTwoFlatAndTopDownSequencesComp
   const auto random =
       as_sequence(k,
                   random_peel(kr, m.points, RandomOrder::TopDownPreferred, recipe.seed,
-                              [](const reference::SimplicialComplex3&) {}),
+                              [](const reference::PeelableComplex&) {}),
                   "random top-down");
   auto greedy_sequence = greedy.sequence;
   greedy_sequence.point_count = k.point_count;

@@ -76,9 +76,10 @@ reference::PeelSequence as_sequence(const reference::AlphaComplex& k,
   return sequence;
 }
 
-verify::SimplicialComplex3 alive_simplices(const reference::SimplicialComplex3& k) {
+verify::SimplicialComplex3 alive_simplices(const reference::PeelableComplex& k) {
   verify::SimplicialComplex3 lists;
   lists.vertex_count = k.vertex_count();
+  lists.vertices = k.vertices();  // never removed (§2.2)
   for (reference::SimplexId e = 0; e < k.edges().size(); ++e) {
     if (k.edge_alive(e)) lists.edges.push_back(k.edges()[e]);
   }

@@ -77,7 +77,7 @@ enum class RandomOrder {
 /// `order` says (the peel step itself is reference::peel_step, §2.2). `after_each` is called
 /// after every peel. Returns the steps. Complexity: O(T²) (a rescan per step — a test aid).
 template <class AfterEach>
-std::vector<reference::PeelStep> random_peel(reference::SimplicialComplex3& k,
+std::vector<reference::PeelStep> random_peel(reference::PeelableComplex& k,
                                              const std::vector<Point3>& positions,
                                              RandomOrder order, std::uint64_t seed,
                                              AfterEach&& after_each);
@@ -87,7 +87,7 @@ reference::PeelSequence as_sequence(const reference::AlphaComplex& k,
                                     std::vector<reference::PeelStep> steps, std::string order);
 
 /// The alive simplices of `k` as lists, for verify::betti_numbers_mod2.
-verify::SimplicialComplex3 alive_simplices(const reference::SimplicialComplex3& k);
+verify::SimplicialComplex3 alive_simplices(const reference::PeelableComplex& k);
 
 }  // namespace isopeel::property_tests
 

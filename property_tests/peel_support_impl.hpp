@@ -10,7 +10,7 @@
 namespace isopeel::property_tests {
 
 template <class AfterEach>
-std::vector<reference::PeelStep> random_peel(reference::SimplicialComplex3& k,
+std::vector<reference::PeelStep> random_peel(reference::PeelableComplex& k,
                                              const std::vector<Point3>& positions,
                                              RandomOrder order, std::uint64_t seed,
                                              AfterEach&& after_each) {

@@ -2,7 +2,7 @@
 # sequences and their checks.
 include(CGAL_TBB_support)
 isopeel_library(reference SOURCES
-  src/simplicial_complex.cpp
+  src/peelable_complex.cpp
   src/dihedral_angle.cpp
   src/peel.cpp
   src/alpha_complex.cpp
@@ -22,7 +22,7 @@ target_link_libraries(isopeel_reference PUBLIC isopeel::verify PRIVATE CGAL::CGA
 
 if(ISOPEEL_BUILD_TESTS)
   isopeel_gtest(reference_tests LABELS reference SOURCES
-    tests/simplicial_complex_test.cpp
+    tests/peelable_complex_test.cpp
     tests/peel_test.cpp
     tests/alpha_complex_test.cpp
     tests/reconstructors_test.cpp

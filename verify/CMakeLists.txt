@@ -4,6 +4,7 @@ isopeel_library(verify SOURCES
   src/allocator_policy.cpp
   src/atomic_file.cpp
   src/classification.cpp
+  src/closure.cpp
   src/complex_analysis.cpp
   src/topology.cpp
   src/orientation.cpp
@@ -31,6 +32,7 @@ if(ISOPEEL_BUILD_TESTS)
   isopeel_gtest(verify_tests LABELS verify SOURCES
     tests/atomic_file_test.cpp
     tests/classification_test.cpp
+    tests/closure_test.cpp
     tests/topology_test.cpp
     tests/orientation_test.cpp
     tests/expectation_test.cpp

@@ -232,7 +232,7 @@ int run_classify(const SequenceArguments& args, const CLI::App& cmd) {
   const ref::FlatnessOptions options = flatness_options(args);
   Loaded l = load(args, cmd, args.sequence);
   const auto& k = l.complex.complex;
-  std::vector<ref::TetKey> tets;
+  std::vector<verify::Tetrahedron> tets;
   for (ref::SimplexId i = 0; i < k.tetrahedra().size(); ++i) {
     if (k.tetrahedron_alive(i)) tets.push_back(k.tetrahedra()[i]);
   }

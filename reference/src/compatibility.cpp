@@ -12,14 +12,14 @@
 namespace isopeel::reference {
 namespace {
 
-std::string tet_text(const TetKey& t) {
+std::string tet_text(const Tetrahedron& t) {
   return "[" + std::to_string(t[0]) + "," + std::to_string(t[1]) + "," + std::to_string(t[2]) +
          "," + std::to_string(t[3]) + "]";
 }
 
 // tet → index of the step that peels it.
-std::map<TetKey, std::size_t> steps_by_tet(const PeelSequence& s, const std::string& name) {
-  std::map<TetKey, std::size_t> by_tet;
+std::map<Tetrahedron, std::size_t> steps_by_tet(const PeelSequence& s, const std::string& name) {
+  std::map<Tetrahedron, std::size_t> by_tet;
   for (std::size_t i = 0; i < s.steps.size(); ++i) {
     const auto [it, inserted] = by_tet.emplace(s.steps[i].tet, i);
     if (!inserted) {
@@ -46,8 +46,8 @@ CompatibilityReport compare_sequences(const PeelSequence& a, const PeelSequence&
       continue;
     }
     ++r.peeled_by_both;
-    const EdgeKey& e = a.steps[i].edge;
-    const EdgeKey& g = b.steps[found->second].edge;
+    const Edge& e = a.steps[i].edge;
+    const Edge& g = b.steps[found->second].edge;
     if (e == g) {
       ++r.same_edge;
       continue;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <isopeel/reference/flatness.hpp>
+#include <isopeel/verify/tetrahedron.hpp>
 #include <isopeel/verify/vector3.hpp>
 
 namespace isopeel::reference {
@@ -23,25 +24,26 @@ bool projects_inside(const Point3& p, const Point3& a, const Point3& b, const Po
 
 }  // namespace
 
-std::array<double, 6> dihedral_angles(const std::vector<Point3>& positions, const TetKey& tet) {
-  const auto edges = edges_of(tet);
+std::array<double, 6> dihedral_angles(const std::vector<Point3>& positions,
+                                      const Tetrahedron& tet) {
+  const auto edges = verify::edges_of(tet);
   std::array<double, 6> angles{};
   for (std::size_t i = 0; i < 6; ++i) {
-    const EdgeKey other = opposite_edge(tet, edges[i]);
+    const Edge other = verify::opposite_edge(tet, edges[i]);
     angles[i] = dihedral_angle(positions[edges[i][0]], positions[edges[i][1]], positions[other[0]],
                                positions[other[1]]);
   }
   return angles;
 }
 
-double dihedral_angle_at(const std::vector<Point3>& positions, const TetKey& tet,
-                         const EdgeKey& edge) {
-  const EdgeKey other = opposite_edge(tet, edge);
+double dihedral_angle_at(const std::vector<Point3>& positions, const Tetrahedron& tet,
+                         const Edge& edge) {
+  const Edge other = verify::opposite_edge(tet, edge);
   return dihedral_angle(positions[edge[0]], positions[edge[1]], positions[other[0]],
                         positions[other[1]]);
 }
 
-TetFlatness classify_tet(const std::vector<Point3>& positions, const TetKey& tet,
+TetFlatness classify_tet(const std::vector<Point3>& positions, const Tetrahedron& tet,
                          const FlatnessOptions& options) {
   TetFlatness f;
   f.tet = tet;
@@ -62,7 +64,7 @@ TetFlatness classify_tet(const std::vector<Point3>& positions, const TetKey& tet
       if (f.large[i] && f.large[5 - i]) f.type = Flatness::TwoTwoFlat;
     }
   } else if (large == 3) {
-    const auto edges = edges_of(tet);
+    const auto edges = verify::edges_of(tet);
     for (std::size_t k = 0; k < 4; ++k) {
       const VertexId v = tet[k];
       bool all_at_v = true;
@@ -85,13 +87,13 @@ TetFlatness classify_tet(const std::vector<Point3>& positions, const TetKey& tet
   return f;
 }
 
-bool is_top_down_peel(const std::vector<Point3>& positions, const TetKey& tet, const EdgeKey& edge,
-                      const FlatnessOptions& options) {
+bool is_top_down_peel(const std::vector<Point3>& positions, const Tetrahedron& tet,
+                      const Edge& edge, const FlatnessOptions& options) {
   return dihedral_angle_at(positions, tet, edge) >= std::numbers::pi - options.threshold;
 }
 
-FlatnessReport classify_tets(const std::vector<Point3>& positions, const std::vector<TetKey>& tets,
-                             const FlatnessOptions& options) {
+FlatnessReport classify_tets(const std::vector<Point3>& positions,
+                             const std::vector<Tetrahedron>& tets, const FlatnessOptions& options) {
   FlatnessReport report;
   report.tets.reserve(tets.size());
   for (const auto& tet : tets) {

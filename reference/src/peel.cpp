@@ -9,12 +9,13 @@
 #include <isopeel/reference/dihedral_angle.hpp>
 #include <isopeel/reference/peel.hpp>
 #include <isopeel/verify/errors.hpp>
+#include <isopeel/verify/tetrahedron.hpp>
 
 namespace isopeel::reference {
 namespace {
 
-// Local index (edges_of() order) of edge e in tetrahedron s, or 6 if e is not an edge of s.
-std::size_t local_edge_index(const SimplicialComplex3& k, SimplexId s, SimplexId e) {
+// Local index (verify::edges_of() order) of edge e in tetrahedron s, or 6 if e is not an edge of s.
+std::size_t local_edge_index(const PeelableComplex& k, SimplexId s, SimplexId e) {
   const auto& six = k.tetrahedron_edges(s);
   for (std::size_t i = 0; i < 6; ++i) {
     if (six[i] == e) return i;
@@ -24,19 +25,18 @@ std::size_t local_edge_index(const SimplicialComplex3& k, SimplexId s, SimplexId
 
 // The two triangles of tetrahedron s that contain its local edge i: those without one of
 // the two vertices of the opposite edge (local edge 5 − i).
-std::array<SimplexId, 2> triangles_on_edge(const SimplicialComplex3& k, SimplexId s,
-                                           std::size_t i) {
-  const auto& opposite = kTetEdgeEnds[5 - i];
+std::array<SimplexId, 2> triangles_on_edge(const PeelableComplex& k, SimplexId s, std::size_t i) {
+  const auto& opposite = verify::kTetEdgeEnds[5 - i];
   const auto& faces = k.tetrahedron_triangles(s);
   return {faces[static_cast<std::size_t>(opposite[0])],
           faces[static_cast<std::size_t>(opposite[1])]};
 }
 
-double dihedral_of(const SimplicialComplex3& k, SimplexId s, std::size_t i,
+double dihedral_of(const PeelableComplex& k, SimplexId s, std::size_t i,
                    const std::vector<Point3>& positions) {
-  const TetKey& tet = k.tetrahedra()[s];
-  const EdgeKey edge = edges_of(tet)[i];
-  const EdgeKey other = opposite_edge(tet, edge);
+  const Tetrahedron& tet = k.tetrahedra()[s];
+  const Edge edge = verify::edges_of(tet)[i];
+  const Edge other = verify::opposite_edge(tet, edge);
   return dihedral_angle(positions[edge[0]], positions[edge[1]], positions[other[0]],
                         positions[other[1]]);
 }
@@ -70,7 +70,7 @@ struct GoesAfter {
 
 }  // namespace
 
-bool is_peelable(const SimplicialComplex3& k, SimplexId s, SimplexId e) {
+bool is_peelable(const PeelableComplex& k, SimplexId s, SimplexId e) {
   if (s >= k.tetrahedra().size() || e >= k.edges().size()) return false;
   if (!k.tetrahedron_alive(s) || !k.edge_alive(e)) return false;
   const std::size_t i = local_edge_index(k, s, e);
@@ -79,7 +79,7 @@ bool is_peelable(const SimplicialComplex3& k, SimplexId s, SimplexId e) {
   return k.alive_triangle_count(e) == 2;
 }
 
-void peel_step(SimplicialComplex3& k, SimplexId s, SimplexId e) {
+void peel_step(PeelableComplex& k, SimplexId s, SimplexId e) {
   if (!is_peelable(k, s, e)) {
     throw std::invalid_argument("peel_step: tetrahedron " + std::to_string(s) +
                                 " is not peelable by edge " + std::to_string(e));
@@ -111,7 +111,7 @@ PeelOrder parse_peel_order(std::string_view name) {
                    "' is not one of: top-down, any, bottom-up");
 }
 
-PeelResult peel(SimplicialComplex3 k, const PeelOptions& options,
+PeelResult peel(PeelableComplex k, const PeelOptions& options,
                 const std::vector<Point3>& positions) {
   if (positions.size() < k.vertex_count()) {
     throw std::invalid_argument("peel: " + std::to_string(positions.size()) +
@@ -178,7 +178,7 @@ PeelResult peel(SimplicialComplex3 k, const PeelOptions& options,
     StuckTetrahedron stuck;
     stuck.id = s;
     stuck.tet = k.tetrahedra()[s];
-    stuck.edges = edges_of(stuck.tet);
+    stuck.edges = verify::edges_of(stuck.tet);
     for (std::size_t i = 0; i < 6; ++i) {
       stuck.edge_triangle_counts[i] = k.alive_triangle_count(k.tetrahedron_edges(s)[i]);
     }

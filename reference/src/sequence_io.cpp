@@ -15,6 +15,7 @@
 #include <isopeel/reference/sequence_io.hpp>
 #include <isopeel/verify/atomic_file.hpp>
 #include <isopeel/verify/errors.hpp>
+#include <isopeel/verify/tetrahedron.hpp>
 
 namespace isopeel::reference {
 namespace {
@@ -98,7 +99,7 @@ std::array<VertexId, N> read_ids(const Json& value, std::size_t point_count,
 void check_step_for_writing(const PeelStep& step, std::size_t index) {
   const auto& t = step.tet;
   const bool sorted = t[0] < t[1] && t[1] < t[2] && t[2] < t[3];
-  if (!sorted || step.edge[0] >= step.edge[1] || !is_edge_of(t, step.edge)) {
+  if (!sorted || step.edge[0] >= step.edge[1] || !verify::is_edge_of(t, step.edge)) {
     throw std::invalid_argument("format_sequence: step " + std::to_string(index) + ": tet " +
                                 ids_text(t) + " / edge " + ids_text(step.edge) +
                                 " is not a sorted tet with one of its sorted edges");
@@ -204,7 +205,7 @@ PeelSequence parse_sequence(std::string_view text, const std::string& source) {
     PeelStep step;
     step.tet = read_ids<4>(s["tet"], sequence.point_count, source, where, "tet");
     step.edge = read_ids<2>(s["edge"], sequence.point_count, source, where, "edge");
-    if (!is_edge_of(step.tet, step.edge)) {
+    if (!verify::is_edge_of(step.tet, step.edge)) {
       fail(source,
            where + "edge " + ids_text(step.edge) + " is not an edge of tet " + ids_text(step.tet));
     }

@@ -7,6 +7,7 @@
 
 #include <isopeel/reference/peel.hpp>
 #include <isopeel/reference/sequence_validation.hpp>
+#include <isopeel/verify/tetrahedron.hpp>
 
 namespace isopeel::reference {
 namespace {
@@ -46,7 +47,7 @@ InvalidStep invalid(std::size_t index, const PeelStep& step, StepProblem problem
 
 }  // namespace
 
-SequenceValidation replay_sequence(SimplicialComplex3 k, const PeelSequence& sequence) {
+SequenceValidation replay_sequence(PeelableComplex k, const PeelSequence& sequence) {
   SequenceValidation v;
   v.before = k.counts();
   for (std::size_t i = 0; i < sequence.steps.size(); ++i) {
@@ -60,8 +61,9 @@ SequenceValidation replay_sequence(SimplicialComplex3 k, const PeelSequence& seq
       v.first_invalid = invalid(i, step, StepProblem::TetAlreadyPeeled);
       break;
     }
-    const auto edge = is_edge_of(step.tet, step.edge) ? k.find_edge(step.edge[0], step.edge[1])
-                                                      : std::optional<SimplexId>{};
+    const auto edge = verify::is_edge_of(step.tet, step.edge)
+                          ? k.find_edge(step.edge[0], step.edge[1])
+                          : std::optional<SimplexId>{};
     if (!edge) {  // an edge of an alive tet is in K (closure), so only a non-edge gets here
       v.first_invalid = invalid(i, step, StepProblem::EdgeNotInTet);
       break;
@@ -102,13 +104,13 @@ MeshComparison compare_with_mesh(const verify::TriangleComplex& result,
   for (std::size_t i = 0; i < points.size(); ++i)
     id_at.emplace(points[i], static_cast<VertexId>(i));
   auto canonical = [&](VertexId v) { return id_at.at(points[v]); };
-  auto sorted = [](TriangleKey t) {
+  auto sorted = [](Triangle t) {
     std::sort(t.begin(), t.end());
     return t;
   };
 
   MeshComparison c;
-  std::set<TriangleKey> from_result;
+  std::set<Triangle> from_result;
   for (const auto& t : result.triangles) {
     from_result.insert(sorted({canonical(t[0]), canonical(t[1]), canonical(t[2])}));
   }
@@ -121,7 +123,7 @@ MeshComparison compare_with_mesh(const verify::TriangleComplex& result,
       ++c.unmatched_mesh_vertices;
     }
   }
-  std::set<TriangleKey> from_mesh;
+  std::set<Triangle> from_mesh;
   for (const auto& t : mesh.triangles) {
     if (!matched[t[0]] || !matched[t[1]] || !matched[t[2]]) {
       ++c.unmatched_mesh_triangles;

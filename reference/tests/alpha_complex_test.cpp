@@ -35,9 +35,9 @@ using AlphaShape = CGAL::Fixed_alpha_shape_3<Dt>;
 
 struct Simplices {
   std::vector<VertexId> vertices;
-  std::vector<EdgeKey> edges;
-  std::vector<TriangleKey> triangles;
-  std::vector<TetKey> tetrahedra;
+  std::vector<Edge> edges;
+  std::vector<Triangle> triangles;
+  std::vector<Tetrahedron> tetrahedra;
 };
 
 template <std::size_t N>
@@ -61,11 +61,11 @@ Simplices cgal_alpha_shape(const std::vector<Point3>& points, double alpha) {
   for (auto e = shape.finite_edges_begin(); e != shape.finite_edges_end(); ++e) {
     if (shape.classify(*e) == AlphaShape::EXTERIOR) continue;
     s.edges.push_back(
-        sorted(EdgeKey{e->first->vertex(e->second)->info(), e->first->vertex(e->third)->info()}));
+        sorted(Edge{e->first->vertex(e->second)->info(), e->first->vertex(e->third)->info()}));
   }
   for (auto f = shape.finite_facets_begin(); f != shape.finite_facets_end(); ++f) {
     if (shape.classify(*f) == AlphaShape::EXTERIOR) continue;
-    TriangleKey t{};
+    Triangle t{};
     for (int i = 0; i < 3; ++i) {
       t[static_cast<std::size_t>(i)] =
           f->first->vertex(Dt::vertex_triple_index(f->second, i))->info();
@@ -74,8 +74,8 @@ Simplices cgal_alpha_shape(const std::vector<Point3>& points, double alpha) {
   }
   for (auto c = shape.finite_cells_begin(); c != shape.finite_cells_end(); ++c) {
     if (shape.classify(c) == AlphaShape::EXTERIOR) continue;
-    s.tetrahedra.push_back(sorted(TetKey{c->vertex(0)->info(), c->vertex(1)->info(),
-                                         c->vertex(2)->info(), c->vertex(3)->info()}));
+    s.tetrahedra.push_back(sorted(Tetrahedron{c->vertex(0)->info(), c->vertex(1)->info(),
+                                              c->vertex(2)->info(), c->vertex(3)->info()}));
   }
   std::sort(s.vertices.begin(), s.vertices.end());
   std::sort(s.edges.begin(), s.edges.end());
@@ -85,8 +85,8 @@ Simplices cgal_alpha_shape(const std::vector<Point3>& points, double alpha) {
 }
 
 // Returns the complex, so callers can check that the comparison covered singular simplices.
-SimplicialComplex3 expect_same_as_cgal(const std::vector<Point3>& points, double alpha,
-                                       bool parallel, const char* what) {
+PeelableComplex expect_same_as_cgal(const std::vector<Point3>& points, double alpha, bool parallel,
+                                    const char* what) {
   AlphaComplexOptions options;
   options.alpha = alpha;
   options.parallel = parallel;
@@ -101,7 +101,7 @@ SimplicialComplex3 expect_same_as_cgal(const std::vector<Point3>& points, double
 }
 
 // Edges of K on no triangle of K (singular edges: the Gabriel-edge rule alone put them in).
-std::size_t edges_on_no_triangle(const SimplicialComplex3& k) {
+std::size_t edges_on_no_triangle(const PeelableComplex& k) {
   std::size_t n = 0;
   for (SimplexId e = 0; e < k.edges().size(); ++e) n += k.edge_triangles(e).empty() ? 1 : 0;
   return n;

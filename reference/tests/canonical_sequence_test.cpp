@@ -55,14 +55,14 @@ ClosestPointFunction plane(double z0) {
 }
 
 TEST(CanonicalSequence, SliverOverAPlaneIsPeeledAtTheDiagonalAwayFromTheSurface) {
-  const auto k = SimplicialComplex3::of_tetrahedra(4, {{0, 1, 2, 3}});
+  const auto k = PeelableComplex::of_tetrahedra(4, {{0, 1, 2, 3}});
   const double alpha = 1.2;  // ≥ the circumradius sqrt(1 + h²)
   // Σ below (z0 = −0.5): u = +z. The faces on the upper diagonal ab (abc, abd) have outward
   // normals (0, ±4h, 2)/…, pointing up; the faces on cd point down. So the canonical edge is
   // ab = [0,1], the upper diagonal, and the pattern is two up, two down.
   auto below = canonical_sequence(k, kSliver, alpha, plane(-0.5));
   ASSERT_EQ(below.tets.size(), 1U);
-  EXPECT_EQ(below.tets[0].edge, (EdgeKey{0, 1}));
+  EXPECT_EQ(below.tets[0].edge, (Edge{0, 1}));
   EXPECT_TRUE(below.tets[0].two_up_two_down);
   EXPECT_NEAR(below.tets[0].s, 0.5, 1e-12);
   // s_max along the z axis from (0,0,−0.5): the balls B(a, α), B(b, α) are at distance 1
@@ -74,7 +74,7 @@ TEST(CanonicalSequence, SliverOverAPlaneIsPeeledAtTheDiagonalAwayFromTheSurface)
   EXPECT_TRUE(is_top_down_peel(kSliver, {0, 1, 2, 3}, below.tets[0].edge));
   // Σ above (z0 = +0.5): u = −z, the lower diagonal cd = [2,3].
   auto above = canonical_sequence(k, kSliver, alpha, plane(0.5));
-  EXPECT_EQ(above.tets[0].edge, (EdgeKey{2, 3}));
+  EXPECT_EQ(above.tets[0].edge, (Edge{2, 3}));
   // Both are valid one-step sequences, compatible (opposite edges).
   EXPECT_TRUE(replay_sequence(k, below.sequence).removes_all_tetrahedra);
   EXPECT_TRUE(compare_sequences(below.sequence, above.sequence).compatible);
@@ -83,7 +83,7 @@ TEST(CanonicalSequence, SliverOverAPlaneIsPeeledAtTheDiagonalAwayFromTheSurface)
 TEST(CanonicalSequence, BottomUpPeelOfASliverIsIncompatibleWithTopDown) {
   // PEEL's bottom-up order takes the smallest dihedral angle: a side of the square, which
   // shares a vertex with both diagonals; the canonical edge is a diagonal.
-  const auto k = SimplicialComplex3::of_tetrahedra(4, {{0, 1, 2, 3}});
+  const auto k = PeelableComplex::of_tetrahedra(4, {{0, 1, 2, 3}});
   const auto bottom_up = peel(k, {PeelOrder::BottomUp, true}, kSliver);
   const auto canonical = canonical_sequence(k, kSliver, 1.2, plane(-0.5));
   const auto r = compare_sequences(canonical.sequence, bottom_up.sequence);
@@ -123,7 +123,7 @@ void check_sampled_surface(const SampledCase& c) {
   ASSERT_GT(k.counts().tetrahedra, 0U);
 
   // Proposition 6: every tetrahedron of C_α(P) is 2-2-flat (θ = 30°).
-  std::vector<TetKey> tets;
+  std::vector<Tetrahedron> tets;
   for (SimplexId i = 0; i < k.tetrahedra().size(); ++i) tets.push_back(k.tetrahedra()[i]);
   const auto flat = classify_tets(sample.points, tets);
   EXPECT_EQ(flat.two_two_flat, tets.size());

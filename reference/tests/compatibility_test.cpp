@@ -20,12 +20,12 @@ namespace {
 // definition: {e2,e1} and {e3,e2} agree on σ (e2) and use vertex-disjoint edges on τ
 // (e1, e3): compatible. {e4,e1} peels σ at e4, which shares a with e2: compatible with
 // neither.
-constexpr TetKey kSigma{0, 1, 2, 3};
-constexpr TetKey kTau{1, 2, 3, 4};
-constexpr EdgeKey kE1{1, 2};
-constexpr EdgeKey kE2{0, 1};
-constexpr EdgeKey kE3{3, 4};
-constexpr EdgeKey kE4{0, 2};
+constexpr Tetrahedron kSigma{0, 1, 2, 3};
+constexpr Tetrahedron kTau{1, 2, 3, 4};
+constexpr Edge kE1{1, 2};
+constexpr Edge kE2{0, 1};
+constexpr Edge kE3{3, 4};
+constexpr Edge kE4{0, 2};
 
 PeelSequence sequence(std::vector<PeelStep> steps) {
   PeelSequence s;
@@ -68,7 +68,7 @@ TEST(Compatibility, FigureOneE4E1IsCompatibleWithNeither) {
 
 TEST(Compatibility, SingleTetOppositeEdgesCompatibleAdjacentNot) {
   // One tet 0123: 01 and 23 are vertex-disjoint, 01 and 02 share vertex 0 (by definition).
-  const TetKey t{0, 1, 2, 3};
+  const Tetrahedron t{0, 1, 2, 3};
   EXPECT_TRUE(compare_sequences(sequence({{t, {0, 1}}}), sequence({{t, {2, 3}}})).compatible);
   const auto r = compare_sequences(sequence({{t, {0, 1}}}), sequence({{t, {0, 2}}}));
   EXPECT_FALSE(r.compatible);
@@ -81,7 +81,7 @@ TEST(Compatibility, TetsPeeledByOnlyOneAreListedAndDoNotMatter) {
   const auto r =
       compare_sequences(sequence({{kSigma, kE2}, {kTau, kE1}}), sequence({{kSigma, kE2}}));
   EXPECT_TRUE(r.compatible);
-  EXPECT_EQ(r.only_in_a, std::vector<TetKey>{kTau});
+  EXPECT_EQ(r.only_in_a, std::vector<Tetrahedron>{kTau});
   EXPECT_TRUE(r.only_in_b.empty());
 }
 

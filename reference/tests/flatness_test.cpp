@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <isopeel/reference/flatness.hpp>
+#include <isopeel/verify/tetrahedron.hpp>
 
 namespace isopeel::reference {
 namespace {
@@ -57,11 +58,11 @@ TEST(Flatness, AgreesWithAcosFormulaOnRandomTets) {
   for (int n = 0; n < 200; ++n) {
     std::vector<Point3> p(4);
     for (auto& x : p) x = {u(rng), u(rng), u(rng)};
-    const TetKey t{0, 1, 2, 3};
+    const Tetrahedron t{0, 1, 2, 3};
     const auto a = dihedral_angles(p, t);
-    const auto edges = edges_of(t);
+    const auto edges = verify::edges_of(t);
     for (std::size_t i = 0; i < 6; ++i) {
-      const EdgeKey o = opposite_edge(t, edges[i]);
+      const Edge o = verify::opposite_edge(t, edges[i]);
       const double ref = dihedral_by_acos(p[edges[i][0]], p[edges[i][1]], p[o[0]], p[o[1]]);
       if (ref > 1e-3 && ref < kPi - 1e-3) {
         EXPECT_NEAR(a[i], ref, 1e-9);
@@ -80,7 +81,7 @@ std::vector<Point3> sliver(double h) {
 
 TEST(Flatness, SliverIsTwoTwoFlatWithLargeAnglesAtTheDiagonals) {
   const auto p = sliver(0.05);
-  const TetKey t{0, 1, 2, 3};
+  const Tetrahedron t{0, 1, 2, 3};
   const auto f = classify_tet(p, t);
   EXPECT_EQ(f.type, Flatness::TwoTwoFlat);
   EXPECT_NEAR(f.dihedral[0], kPi - 2 * std::atan(0.1), 1e-14);  // edge 01 = ab

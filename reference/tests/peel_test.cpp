@@ -10,7 +10,9 @@
 
 #include <isopeel/reference/dihedral_angle.hpp>
 #include <isopeel/reference/peel.hpp>
+#include <isopeel/verify/closure.hpp>
 #include <isopeel/verify/errors.hpp>
+#include <isopeel/verify/tetrahedron.hpp>
 
 namespace isopeel::reference {
 namespace {
@@ -43,15 +45,15 @@ const std::vector<Point3> kCorner{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
 // A lone tetrahedron is peelable by each of its 6 edges (each edge lies on exactly the
 // tet's own 2 triangles); one peel leaves V=4, E=5, F=2, T=0: χ = 1 before and after.
 TEST(PeelStep, LoneTetrahedronByEachEdge) {
-  const SimplicialComplex3 k0 = SimplicialComplex3::of_tetrahedra(4, {{0, 1, 2, 3}});
+  const PeelableComplex k0 = PeelableComplex::of_tetrahedra(4, {{0, 1, 2, 3}});
   for (SimplexId e = 0; e < 6; ++e) {
-    SimplicialComplex3 k = k0;
+    PeelableComplex k = k0;
     ASSERT_TRUE(is_peelable(k, 0, e)) << "edge " << e;
     peel_step(k, 0, e);
     EXPECT_EQ(k.counts(), (ComplexCounts{4, 5, 2, 0, 1})) << "edge " << e;
     EXPECT_FALSE(k.edge_alive(e));
     // The two triangles left are those without the peeled edge: both contain the opposite.
-    const EdgeKey opposite = opposite_edge(k.tetrahedra()[0], k.edges()[e]);
+    const Edge opposite = verify::opposite_edge(k.tetrahedra()[0], k.edges()[e]);
     for (const auto& t : k.alive_triangles().triangles) {
       EXPECT_TRUE(std::find(t.begin(), t.end(), opposite[0]) != t.end());
       EXPECT_TRUE(std::find(t.begin(), t.end(), opposite[1]) != t.end());
@@ -60,7 +62,7 @@ TEST(PeelStep, LoneTetrahedronByEachEdge) {
 }
 
 TEST(PeelStep, RefusesNonPeelableSteps) {
-  SimplicialComplex3 k = SimplicialComplex3::of_tetrahedra(5, {{0, 1, 2, 3}, {0, 1, 2, 4}});
+  PeelableComplex k = PeelableComplex::of_tetrahedra(5, {{0, 1, 2, 3}, {0, 1, 2, 4}});
   const SimplexId shared_edge = *k.find_edge(0, 1);  // on triangles 012, 013, 014
   EXPECT_FALSE(is_peelable(k, 0, shared_edge));
   EXPECT_THROW(peel_step(k, 0, shared_edge), std::invalid_argument);
@@ -75,7 +77,7 @@ TEST(PeelStep, RefusesNonPeelableSteps) {
 // before (5, 9, 7, 2), χ = 1; after (5, 7, 3, 0), χ = 5 − 7 + 3 = 1.
 TEST(Peel, TwoTetrahedraSharingATriangle) {
   const std::vector<Point3> points{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, -1}};
-  const SimplicialComplex3 k = SimplicialComplex3::of_tetrahedra(5, {{0, 1, 2, 3}, {0, 1, 2, 4}});
+  const PeelableComplex k = PeelableComplex::of_tetrahedra(5, {{0, 1, 2, 3}, {0, 1, 2, 4}});
   for (const PeelOrder order : {PeelOrder::TopDown, PeelOrder::Any, PeelOrder::BottomUp}) {
     const PeelResult r = peel(k, with_order(order), points);
     EXPECT_EQ(r.before, (ComplexCounts{5, 9, 7, 2, 1}));
@@ -94,16 +96,16 @@ TEST(Peel, TwoTetrahedraSharingATriangle) {
 // π − O(h) at 02 and 13 and O(h) at the 4 square sides. We lift 3 a bit more than 1 so the
 // two diagonals' angles differ; then each order's choice follows from the definitions:
 // top-down → the largest angle (one of the diagonals), bottom-up → the smallest (a side),
-// any → edge 01, the first edge in edges_of() order (every edge of a lone tet is peelable).
+// any → edge 01, the first edge in verify::edges_of() order (every edge of a lone tet is peelable).
 TEST(Peel, SliverOrders) {
   const double h = 0.05;
   const std::vector<Point3> p{{0, 1, -h}, {1, 0, h}, {0, -1, -h}, {-1, 0, 1.5 * h}};
-  const SimplicialComplex3 k = SimplicialComplex3::of_tetrahedra(4, {{0, 1, 2, 3}});
-  const TetKey tet{0, 1, 2, 3};
+  const PeelableComplex k = PeelableComplex::of_tetrahedra(4, {{0, 1, 2, 3}});
+  const Tetrahedron tet{0, 1, 2, 3};
   std::array<double, 6> angles{};
   for (std::size_t i = 0; i < 6; ++i) {
-    const EdgeKey e = edges_of(tet)[i];
-    const EdgeKey o = opposite_edge(tet, e);
+    const Edge e = verify::edges_of(tet)[i];
+    const Edge o = verify::opposite_edge(tet, e);
     angles[i] = dihedral_angle(p[e[0]], p[e[1]], p[o[0]], p[o[1]]);
   }
   // Independent check that this is 2-2-flat: exactly the diagonals 02 (index 1) and 13
@@ -116,18 +118,18 @@ TEST(Peel, SliverOrders) {
 
   const PeelResult top = peel(k, with_order(PeelOrder::TopDown), p);
   ASSERT_EQ(top.sequence.steps.size(), 1u);
-  EXPECT_EQ(top.sequence.steps[0].edge, edges_of(tet)[largest]);
+  EXPECT_EQ(top.sequence.steps[0].edge, verify::edges_of(tet)[largest]);
   EXPECT_DOUBLE_EQ(top.sequence.steps[0].dihedral, angles[largest]);
   EXPECT_EQ(top.top_down_peels, 1u);
 
   const PeelResult bottom = peel(k, with_order(PeelOrder::BottomUp), p);
   ASSERT_EQ(bottom.sequence.steps.size(), 1u);
-  EXPECT_EQ(bottom.sequence.steps[0].edge, edges_of(tet)[smallest]);
+  EXPECT_EQ(bottom.sequence.steps[0].edge, verify::edges_of(tet)[smallest]);
   EXPECT_EQ(bottom.other_peels, 1u);
 
   const PeelResult any = peel(k, with_order(PeelOrder::Any), p);
   ASSERT_EQ(any.sequence.steps.size(), 1u);
-  EXPECT_EQ(any.sequence.steps[0].edge, (EdgeKey{0, 1}));
+  EXPECT_EQ(any.sequence.steps[0].edge, (Edge{0, 1}));
 }
 
 // A tie: the symmetric sliver has equal angles at both diagonals 02 and 13 (mirror symmetry
@@ -135,34 +137,34 @@ TEST(Peel, SliverOrders) {
 TEST(Peel, TopDownTieTakesSmallerEdge) {
   const double h = 0.05;
   const std::vector<Point3> p{{0, 1, -h}, {1, 0, h}, {0, -1, -h}, {-1, 0, h}};
-  const SimplicialComplex3 k = SimplicialComplex3::of_tetrahedra(4, {{0, 1, 2, 3}});
+  const PeelableComplex k = PeelableComplex::of_tetrahedra(4, {{0, 1, 2, 3}});
   ASSERT_EQ(dihedral_angle(p[0], p[2], p[1], p[3]), dihedral_angle(p[1], p[3], p[0], p[2]));
   const PeelResult r = peel(k, PeelOptions{}, p);
   ASSERT_EQ(r.sequence.steps.size(), 1u);
-  EXPECT_EQ(r.sequence.steps[0].edge, (EdgeKey{0, 2}));
+  EXPECT_EQ(r.sequence.steps[0].edge, (Edge{0, 2}));
 }
 
 // Stuck: a tetrahedron 0123 with one extra triangle hung on each of its 6 edges (apex
 // vertices 4..9). Every edge of the tet then lies on 3 triangles, so no peel is possible
 // (§2.2). V = 10, E = 6 + 12 = 18, F = 4 + 6 = 10, T = 1: χ = 1.
 TEST(Peel, StuckTetrahedronIsReported) {
-  SimplexLists lists;
+  verify::SimplicialComplex3 lists;
   lists.vertex_count = 10;
   lists.tetrahedra = {{0, 1, 2, 3}};
   VertexId apex = 4;
-  for (const EdgeKey& e : edges_of(TetKey{0, 1, 2, 3})) {
+  for (const Edge& e : verify::edges_of(Tetrahedron{0, 1, 2, 3})) {
     lists.triangles.push_back({e[0], e[1], apex++});
   }
   std::vector<Point3> p(10, Point3{0, 0, 0});
   p[1] = {1, 0, 0};
   p[2] = {0, 1, 0};
   p[3] = {0, 0, 1};
-  const PeelResult r = peel(SimplicialComplex3(lists), PeelOptions{}, p);
+  const PeelResult r = peel(PeelableComplex(verify::closure(lists)), PeelOptions{}, p);
   EXPECT_TRUE(r.sequence.steps.empty());
   EXPECT_EQ(r.before, (ComplexCounts{10, 18, 10, 1, 1}));
   EXPECT_EQ(r.after, r.before);
   ASSERT_EQ(r.stuck.size(), 1u);
-  EXPECT_EQ(r.stuck[0].tet, (TetKey{0, 1, 2, 3}));
+  EXPECT_EQ(r.stuck[0].tet, (Tetrahedron{0, 1, 2, 3}));
   for (const auto count : r.stuck[0].edge_triangle_counts) EXPECT_EQ(count, 3u);
 }
 
@@ -172,8 +174,8 @@ TEST(Peel, StuckTetrahedronIsReported) {
 // 12 13 23 14 24 34 25 35 45), F = 4 + 3 + 3 = 10, T = 3: χ = 1, kept by each peel.
 TEST(Peel, StripOfThreeTetrahedra) {
   const std::vector<Point3> p{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}, {1, 1, 2}};
-  const SimplicialComplex3 k =
-      SimplicialComplex3::of_tetrahedra(6, {{0, 1, 2, 3}, {1, 2, 3, 4}, {2, 3, 4, 5}});
+  const PeelableComplex k =
+      PeelableComplex::of_tetrahedra(6, {{0, 1, 2, 3}, {1, 2, 3, 4}, {2, 3, 4, 5}});
   EXPECT_EQ(k.counts(), (ComplexCounts{6, 12, 10, 3, 1}));
   for (const PeelOrder order : {PeelOrder::TopDown, PeelOrder::Any, PeelOrder::BottomUp}) {
     const PeelResult r = peel(k, with_order(order), p);

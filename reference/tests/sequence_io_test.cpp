@@ -22,8 +22,8 @@ PeelSequence two_step_sequence() {
   s.points_hash = "fnv1a64:0000000000000000";
   s.alpha = 0.1 + 0.2;  // 0.30000000000000004: needs 17 significant digits to round-trip
   s.order = "top-down";
-  s.steps.push_back({TetKey{0, 1, 2, 3}, EdgeKey{0, 3}, 3.0});
-  s.steps.push_back({TetKey{1, 2, 3, 5}, EdgeKey{2, 5}});  // no dihedral recorded
+  s.steps.push_back({Tetrahedron{0, 1, 2, 3}, Edge{0, 3}, 3.0});
+  s.steps.push_back({Tetrahedron{1, 2, 3, 5}, Edge{2, 5}});  // no dihedral recorded
   return s;
 }
 
@@ -57,7 +57,7 @@ TEST(SequenceIo, RoundTripIsExact) {
   EXPECT_EQ(r.steps[0].tet, s.steps[0].tet);
   EXPECT_EQ(r.steps[0].edge, s.steps[0].edge);
   EXPECT_EQ(r.steps[0].dihedral, 3.0);
-  EXPECT_EQ(r.steps[1].edge, (EdgeKey{2, 5}));
+  EXPECT_EQ(r.steps[1].edge, (Edge{2, 5}));
   EXPECT_TRUE(std::isnan(r.steps[1].dihedral));  // absent stays absent
 }
 
@@ -183,7 +183,7 @@ TEST(SequenceIo, MissingFileIsInputError) {
 
 TEST(SequenceIo, WriterRefusesAnInconsistentStep) {
   PeelSequence s = two_step_sequence();
-  s.steps[0].edge = EdgeKey{0, 5};  // not an edge of [0,1,2,3]
+  s.steps[0].edge = Edge{0, 5};  // not an edge of [0,1,2,3]
   EXPECT_THROW((void)format_sequence(s), std::invalid_argument);
   s = two_step_sequence();
   s.alpha = std::numeric_limits<double>::infinity();

@@ -16,15 +16,15 @@ namespace {
 
 // Figure 1 (as in compatibility_test.cpp): σ = abcd, τ = bcde sharing bcd, a..e = 0..4;
 // e2 = ab, e4 = ac (edges of σ only), e1 = bc, e3 = de (opposite edges of τ).
-constexpr TetKey kSigma{0, 1, 2, 3};
-constexpr TetKey kTau{1, 2, 3, 4};
-constexpr EdgeKey kE1{1, 2};
-constexpr EdgeKey kE2{0, 1};
-constexpr EdgeKey kE3{3, 4};
-constexpr EdgeKey kE4{0, 2};
+constexpr Tetrahedron kSigma{0, 1, 2, 3};
+constexpr Tetrahedron kTau{1, 2, 3, 4};
+constexpr Edge kE1{1, 2};
+constexpr Edge kE2{0, 1};
+constexpr Edge kE3{3, 4};
+constexpr Edge kE4{0, 2};
 
-SimplicialComplex3 figure_one() {
-  return SimplicialComplex3::of_tetrahedra(5, {kSigma, kTau});
+PeelableComplex figure_one() {
+  return PeelableComplex::of_tetrahedra(5, {kSigma, kTau});
 }
 
 PeelSequence sequence(std::vector<PeelStep> steps) {
@@ -35,8 +35,8 @@ PeelSequence sequence(std::vector<PeelStep> steps) {
   return s;
 }
 
-std::set<TriangleKey> triples(const verify::TriangleComplex& k) {
-  std::set<TriangleKey> s;
+std::set<Triangle> triples(const verify::TriangleComplex& k) {
+  std::set<Triangle> s;
   for (auto t : k.triangles) {
     std::sort(t.begin(), t.end());
     s.insert(t);
@@ -67,9 +67,9 @@ TEST(SequenceValidation, FigureOneCompatibleOutputsAreTopologicallyEqual) {
   const auto a = replay_sequence(figure_one(), sequence({{kSigma, kE2}, {kTau, kE1}}));
   const auto b = replay_sequence(figure_one(), sequence({{kTau, kE3}, {kSigma, kE2}}));
   EXPECT_EQ(triples(a.result.alive_triangles()),
-            (std::set<TriangleKey>{{0, 2, 3}, {1, 3, 4}, {2, 3, 4}}));
+            (std::set<Triangle>{{0, 2, 3}, {1, 3, 4}, {2, 3, 4}}));
   EXPECT_EQ(triples(b.result.alive_triangles()),
-            (std::set<TriangleKey>{{0, 2, 3}, {1, 2, 3}, {1, 2, 4}}));
+            (std::set<Triangle>{{0, 2, 3}, {1, 2, 3}, {1, 2, 4}}));
   const auto c = compare_outputs(a.result.alive_triangles(), b.result.alive_triangles());
   EXPECT_EQ(c.relation, OutputRelation::TopologicallyEqual);
   EXPECT_EQ(c.a.classification, "disk");
@@ -77,15 +77,15 @@ TEST(SequenceValidation, FigureOneCompatibleOutputsAreTopologicallyEqual) {
 
 TEST(SequenceValidation, SingleTetOppositeAndAdjacentEdges) {
   // One tet: peel at 01 leaves 023, 123; at 23 leaves 012, 013 (by §2.2): two disks.
-  const TetKey t{0, 1, 2, 3};
-  auto one = [&](EdgeKey e) {
-    return replay_sequence(SimplicialComplex3::of_tetrahedra(4, {t}), sequence({{t, e}}));
+  const Tetrahedron t{0, 1, 2, 3};
+  auto one = [&](Edge e) {
+    return replay_sequence(PeelableComplex::of_tetrahedra(4, {t}), sequence({{t, e}}));
   };
   const auto a = one({0, 1});
   const auto b = one({2, 3});
   const auto c = one({0, 2});
   ASSERT_TRUE(a.removes_all_tetrahedra && b.removes_all_tetrahedra && c.removes_all_tetrahedra);
-  EXPECT_EQ(triples(a.result.alive_triangles()), (std::set<TriangleKey>{{0, 2, 3}, {1, 2, 3}}));
+  EXPECT_EQ(triples(a.result.alive_triangles()), (std::set<Triangle>{{0, 2, 3}, {1, 2, 3}}));
   const auto opposite = compare_outputs(a.result.alive_triangles(), b.result.alive_triangles());
   EXPECT_EQ(opposite.relation, OutputRelation::TopologicallyEqual);  // Prop 2, k = 1
   EXPECT_TRUE(compare_sequences(sequence({{t, {0, 1}}}), sequence({{t, {2, 3}}})).compatible);
@@ -163,8 +163,8 @@ TEST(SequenceValidation, ResultComparedWithAMeshByCoordinates) {
   mesh.triangles[2] = {0, 1, 4};  // {4,3,0} instead of {4,3,2}
   c = compare_with_mesh(result, points, mesh_positions, mesh);
   EXPECT_FALSE(c.equal);
-  EXPECT_EQ(c.only_in_result, (std::vector<TriangleKey>{{2, 3, 4}}));
-  EXPECT_EQ(c.only_in_mesh, (std::vector<TriangleKey>{{0, 3, 4}}));
+  EXPECT_EQ(c.only_in_result, (std::vector<Triangle>{{2, 3, 4}}));
+  EXPECT_EQ(c.only_in_mesh, (std::vector<Triangle>{{0, 3, 4}}));
   auto moved = mesh_positions;
   moved[5] = {0.5, 0, 0};  // at no point
   c = compare_with_mesh(result, points, moved, mesh);

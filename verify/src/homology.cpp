@@ -102,6 +102,9 @@ long reduce(std::vector<Column>& columns, std::size_t rows, const std::vector<bo
 
 Betti betti_numbers_mod2(const SimplicialComplex3& k) {
   const std::size_t n = k.vertex_count;
+  std::vector<std::array<VertexId, 1>> vertices(k.vertices.size());
+  for (std::size_t v = 0; v < vertices.size(); ++v) vertices[v] = {k.vertices[v]};
+  check_sorted(vertices, n, "vertex");
   check_sorted(k.edges, n, "edge");
   check_sorted(k.triangles, n, "triangle");
   check_sorted(k.tetrahedra, n, "tetrahedron");
@@ -113,12 +116,11 @@ Betti betti_numbers_mod2(const SimplicialComplex3& k) {
                        " is listed twice");
     }
   };
+  no_repeats(vertices, "vertex");
   no_repeats(k.edges, "edge");
   no_repeats(k.triangles, "triangle");
   no_repeats(k.tetrahedra, "tetrahedron");
 
-  std::vector<std::array<VertexId, 1>> vertices(n);
-  for (std::size_t v = 0; v < n; ++v) vertices[v] = {static_cast<VertexId>(v)};
   auto d3 = boundary_columns(k.tetrahedra, k.triangles, "tetrahedron");
   auto d2 = boundary_columns(k.triangles, k.edges, "triangle");
   auto d1 = boundary_columns(k.edges, vertices, "edge");
@@ -126,46 +128,13 @@ Betti betti_numbers_mod2(const SimplicialComplex3& k) {
   std::vector<bool> pivots3, pivots2, pivots1;
   const long r3 = reduce(d3, k.triangles.size(), {}, pivots3);
   const long r2 = reduce(d2, k.edges.size(), pivots3, pivots2);
-  const long r1 = reduce(d1, n, pivots2, pivots1);
+  const long r1 = reduce(d1, vertices.size(), pivots2, pivots1);
   Betti b;
-  b.b0 = static_cast<long>(n) - r1;
+  b.b0 = static_cast<long>(vertices.size()) - r1;
   b.b1 = static_cast<long>(k.edges.size()) - r1 - r2;
   b.b2 = static_cast<long>(k.triangles.size()) - r2 - r3;
   b.b3 = static_cast<long>(k.tetrahedra.size()) - r3;
   return b;
-}
-
-SimplicialComplex3 closure(std::size_t vertex_count, const std::vector<Triangle>& triangles,
-                           const std::vector<Tetrahedron>& tetrahedra) {
-  SimplicialComplex3 k;
-  k.vertex_count = vertex_count;
-  for (Tetrahedron t : tetrahedra) {
-    std::sort(t.begin(), t.end());
-    k.tetrahedra.push_back(t);
-    for (std::size_t drop = 0; drop < 4; ++drop) {
-      Triangle f{};
-      for (std::size_t i = 0, j = 0; i < 4; ++i) {
-        if (i != drop) f[j++] = t[i];
-      }
-      k.triangles.push_back(f);
-    }
-  }
-  for (Triangle t : triangles) {
-    std::sort(t.begin(), t.end());
-    k.triangles.push_back(t);
-  }
-  std::sort(k.triangles.begin(), k.triangles.end());
-  k.triangles.erase(std::unique(k.triangles.begin(), k.triangles.end()), k.triangles.end());
-  std::sort(k.tetrahedra.begin(), k.tetrahedra.end());
-  k.tetrahedra.erase(std::unique(k.tetrahedra.begin(), k.tetrahedra.end()), k.tetrahedra.end());
-  for (const Triangle& t : k.triangles) {
-    k.edges.push_back({t[0], t[1]});
-    k.edges.push_back({t[0], t[2]});
-    k.edges.push_back({t[1], t[2]});
-  }
-  std::sort(k.edges.begin(), k.edges.end());
-  k.edges.erase(std::unique(k.edges.begin(), k.edges.end()), k.edges.end());
-  return k;
 }
 
 }  // namespace isopeel::verify

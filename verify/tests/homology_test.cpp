@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <isopeel/verify/closure.hpp>
 #include <isopeel/verify/errors.hpp>
 #include <isopeel/verify/homology.hpp>
 #include <isopeel/verify/topology.hpp>
@@ -17,34 +18,39 @@ using testing::Glue;
 using testing::grid;
 
 SimplicialComplex3 closure_of(const TriangleComplex& k) {
-  return closure(k.vertex_count, k.triangles);
+  return closure({.vertex_count = k.vertex_count, .triangles = k.triangles});
+}
+
+SimplicialComplex3 closure_of_tetrahedra(std::size_t vertex_count,
+                                         std::vector<Tetrahedron> tetrahedra) {
+  return closure({.vertex_count = vertex_count, .tetrahedra = std::move(tetrahedra)});
 }
 
 TEST(Homology, Point) {
-  EXPECT_EQ(betti_numbers_mod2({1, {}, {}, {}}), (Betti{1, 0, 0, 0}));
+  EXPECT_EQ(betti_numbers_mod2({1, {0}, {}, {}, {}}), (Betti{1, 0, 0, 0}));
 }
 
 // Disjoint points: b0 counts them.
 TEST(Homology, ThreePoints) {
-  EXPECT_EQ(betti_numbers_mod2({3, {}, {}, {}}), (Betti{3, 0, 0, 0}));
+  EXPECT_EQ(betti_numbers_mod2({3, {0, 1, 2}, {}, {}, {}}), (Betti{3, 0, 0, 0}));
 }
 
 // A solid tetrahedron is contractible.
 TEST(Homology, Tetrahedron) {
-  EXPECT_EQ(betti_numbers_mod2(closure(4, {}, {{0, 1, 2, 3}})), (Betti{1, 0, 0, 0}));
+  EXPECT_EQ(betti_numbers_mod2(closure_of_tetrahedra(4, {{0, 1, 2, 3}})), (Betti{1, 0, 0, 0}));
 }
 
 // Its boundary is a 2-sphere: H_2 = Z/2.
 TEST(Homology, BoundaryOfTetrahedron) {
-  const auto k = closure(4, {{0, 1, 2}, {0, 1, 3}, {0, 2, 3}, {1, 2, 3}});
+  const auto k = closure_of({4, {{0, 1, 2}, {0, 1, 3}, {0, 2, 3}, {1, 2, 3}}});
   EXPECT_EQ(k.edges.size(), 6U);
   EXPECT_EQ(betti_numbers_mod2(k), (Betti{1, 0, 1, 0}));
 }
 
 // The boundary of the 4-simplex (five tetrahedra) is a 3-sphere: b3 = 1.
 TEST(Homology, BoundaryOfFourSimplex) {
-  const auto k =
-      closure(5, {}, {{1, 2, 3, 4}, {0, 2, 3, 4}, {0, 1, 3, 4}, {0, 1, 2, 4}, {0, 1, 2, 3}});
+  const auto k = closure_of_tetrahedra(
+      5, {{1, 2, 3, 4}, {0, 2, 3, 4}, {0, 1, 3, 4}, {0, 1, 2, 4}, {0, 1, 2, 3}});
   EXPECT_EQ(betti_numbers_mod2(k), (Betti{1, 0, 0, 1}));
 }
 
@@ -80,8 +86,8 @@ TEST(Homology, GenusTwoWithTwoHoles) {
 // Peeling tetrahedron 0123 by edge 01 (paper §2.2: remove the tet, triangles 012 and 013,
 // edge 01) leaves two triangles on edge 23: still contractible.
 TEST(Homology, PeelKeepsTheHomotopyType) {
-  const auto before = closure(4, {}, {{0, 1, 2, 3}});
-  const auto after = closure(4, {{0, 2, 3}, {1, 2, 3}});
+  const auto before = closure_of_tetrahedra(4, {{0, 1, 2, 3}});
+  const auto after = closure_of({4, {{0, 2, 3}, {1, 2, 3}}});
   EXPECT_EQ(betti_numbers_mod2(before), betti_numbers_mod2(after));
 }
 
@@ -100,11 +106,15 @@ TEST(Homology, EulerPoincareAgreesWithTopology) {
 
 TEST(Homology, NotAComplexIsAnInputError) {
   // Triangle 012 without its edge 12.
-  EXPECT_THROW((void)betti_numbers_mod2({3, {{0, 1}, {0, 2}}, {{0, 1, 2}}, {}}), InputError);
+  EXPECT_THROW((void)betti_numbers_mod2({3, {0, 1, 2}, {{0, 1}, {0, 2}}, {{0, 1, 2}}, {}}),
+               InputError);
+  // Edge 01 without its vertex 1.
+  EXPECT_THROW((void)betti_numbers_mod2({2, {0}, {{0, 1}}, {}, {}}), InputError);
   // Unsorted tuple, out of range, repeated.
-  EXPECT_THROW((void)betti_numbers_mod2({3, {{1, 0}}, {}, {}}), InputError);
-  EXPECT_THROW((void)betti_numbers_mod2({2, {{0, 2}}, {}, {}}), InputError);
-  EXPECT_THROW((void)betti_numbers_mod2({2, {{0, 1}, {0, 1}}, {}, {}}), InputError);
+  EXPECT_THROW((void)betti_numbers_mod2({3, {0, 1}, {{1, 0}}, {}, {}}), InputError);
+  EXPECT_THROW((void)betti_numbers_mod2({2, {0, 1}, {{0, 2}}, {}, {}}), InputError);
+  EXPECT_THROW((void)betti_numbers_mod2({2, {0, 1}, {{0, 1}, {0, 1}}, {}, {}}), InputError);
+  EXPECT_THROW((void)betti_numbers_mod2({2, {0, 0}, {}, {}, {}}), InputError);
 }
 
 }  // namespace

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include <isopeel/reference/simplicial_complex.hpp>
+#include <isopeel/reference/peelable_complex.hpp>
 #include <isopeel/verify/complex.hpp>
 
 namespace isopeel::reference {
@@ -32,7 +32,7 @@ struct AlphaComplexOptions {
 struct AlphaComplex {
   /// C_α(P) over vertex ids = indices into P. Duplicate points are merged into the first
   /// occurrence: later copies are not vertices of the complex.
-  SimplicialComplex3 complex;
+  PeelableComplex complex;
   double alpha = 0.0;                               ///< α used (radius)
   double largest_nearest_neighbour_distance = 0.0;  ///< max over p of min ‖p − q‖, q ≠ p
   std::size_t point_count = 0;                      ///< |P| as given
@@ -40,7 +40,7 @@ struct AlphaComplex {
   std::size_t delaunay_cells = 0;                   ///< finite cells of Del P
   double delaunay_seconds = 0.0;                    ///< wall time: Delaunay triangulation
   double classify_seconds = 0.0;                    ///< wall time: classifying the simplices
-  double complex_seconds = 0.0;                     ///< wall time: building SimplicialComplex3
+  double complex_seconds = 0.0;                     ///< wall time: building PeelableComplex
 };
 
 /// Computes C_α(P). Membership is CGAL's alpha shape at parameter α² (CGAL's alpha is

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include <isopeel/reference/peel_sequence.hpp>
-#include <isopeel/reference/simplicial_complex.hpp>
+#include <isopeel/reference/peelable_complex.hpp>
 #include <isopeel/verify/complex.hpp>
 
 namespace isopeel::reference {
@@ -41,7 +41,7 @@ struct CanonicalOptions {
 
 /// What was computed for one tetrahedron σ of K.
 struct CanonicalTet {
-  TetKey tet{};
+  Tetrahedron tet{};
   Point3 circumcenter{};   ///< c, the Voronoi vertex dual to σ
   SurfaceProjection foot;  ///< c̃
   double s = 0.0;          ///< ‖c − c̃‖
@@ -49,7 +49,7 @@ struct CanonicalTet {
   /// u = (c − c̃)/s, r = ball_radius_factor; computed exactly as an interval union.
   double s_max = 0.0;
   double t_leave = 0.0;  ///< 1 − s / s_max: when c leaves B_{α,t}(P)
-  EdgeKey edge{};        ///< the canonical peel edge (rule at canonical_sequence())
+  Edge edge{};           ///< the canonical peel edge (rule at canonical_sequence())
   /// u · n_f for the 4 faces f of σ (outward unit normals; face i lacks vertex tet[i]):
   /// positive = the dual Voronoi edge leaves c away from Σ.
   std::array<double, 4> face_scores{};
@@ -90,7 +90,7 @@ struct CanonicalSequence {
 /// \pre positions.size() ≥ k.vertex_count(); alpha > 0. Complexity: O(|P| + T·m) with m
 /// the number of points near each ray (a uniform grid of cell rα), plus T closest-point
 /// calls and a sort.
-[[nodiscard]] CanonicalSequence canonical_sequence(const SimplicialComplex3& k,
+[[nodiscard]] CanonicalSequence canonical_sequence(const PeelableComplex& k,
                                                    const std::vector<Point3>& positions,
                                                    double alpha,
                                                    const ClosestPointFunction& closest_point,

@@ -18,9 +18,9 @@ namespace isopeel::reference {
 /// A tet peeled by both sequences at two different edges that share a vertex: the witness
 /// of incompatibility.
 struct IncompatibleTet {
-  TetKey tet{};
-  EdgeKey edge_a{};              ///< its edge in sequence A
-  EdgeKey edge_b{};              ///< its edge in sequence B
+  Tetrahedron tet{};
+  Edge edge_a{};                 ///< its edge in sequence A
+  Edge edge_b{};                 ///< its edge in sequence B
   std::vector<VertexId> shared;  ///< the vertices edge_a and edge_b share (1 of them)
   std::size_t step_a = 0;        ///< index of its step in A
   std::size_t step_b = 0;        ///< index of its step in B
@@ -36,8 +36,8 @@ struct CompatibilityReport {
   std::size_t peeled_by_both = 0;          ///< tets in both sequences
   std::size_t same_edge = 0;               ///< of those, peeled at the same edge
   std::size_t opposite_edges = 0;          ///< of those, peeled at vertex-disjoint edges
-  std::vector<TetKey> only_in_a;           ///< tets peeled by A only, ascending
-  std::vector<TetKey> only_in_b;           ///< tets peeled by B only, ascending
+  std::vector<Tetrahedron> only_in_a;      ///< tets peeled by A only, ascending
+  std::vector<Tetrahedron> only_in_b;      ///< tets peeled by B only, ascending
 };
 
 /// Compares two sequences as data (no complex needed: compatibility only looks at the edge

@@ -15,14 +15,14 @@
 
 namespace isopeel::reference {
 
-/// The six interior dihedral angles of `tet` at its edges in the order of edges_of(tet).
+/// The six interior dihedral angles of `tet` at its edges in the order of verify::edges_of(tet).
 /// \pre every id of `tet` is < positions.size().
 [[nodiscard]] std::array<double, 6> dihedral_angles(const std::vector<Point3>& positions,
-                                                    const TetKey& tet);
+                                                    const Tetrahedron& tet);
 
-/// The interior dihedral angle of `tet` at `edge`. \pre is_edge_of(tet, edge).
-[[nodiscard]] double dihedral_angle_at(const std::vector<Point3>& positions, const TetKey& tet,
-                                       const EdgeKey& edge);
+/// The interior dihedral angle of `tet` at `edge`. \pre verify::is_edge_of(tet, edge).
+[[nodiscard]] double dihedral_angle_at(const std::vector<Point3>& positions, const Tetrahedron& tet,
+                                       const Edge& edge);
 
 /// The ε-flat configurations of §3.3. An ε-flat tet has every dihedral angle either
 /// π − O(ε) ("large") or O(ε) ("small"):
@@ -46,22 +46,22 @@ struct FlatnessOptions {
 
 /// One tet's angles and type.
 struct TetFlatness {
-  TetKey tet{};
-  std::array<double, 6> dihedral{};  ///< in the order of edges_of(tet)
+  Tetrahedron tet{};
+  std::array<double, 6> dihedral{};  ///< in the order of verify::edges_of(tet)
   std::array<bool, 6> large{};       ///< dihedral[i] ≥ π − θ
   Flatness type = Flatness::NotFlat;
 };
 
 /// Classifies `tet` as above. \pre ids < positions.size(). Complexity: O(1).
-[[nodiscard]] TetFlatness classify_tet(const std::vector<Point3>& positions, const TetKey& tet,
+[[nodiscard]] TetFlatness classify_tet(const std::vector<Point3>& positions, const Tetrahedron& tet,
                                        const FlatnessOptions& options = {});
 
 /// Whether peeling `tet` at `edge` is top-down (§3.3) under threshold θ: its dihedral angle
 /// at `edge` is large (≥ π − θ). Defined for any tet; for a 2-2-flat one it means one of its
 /// two diagonals. (peel.hpp's is_top_down(double) uses the looser angle > π/2 to count
 /// PEEL's own steps; both agree on every tet that is 2-2-flat under θ ≤ π/2.)
-[[nodiscard]] bool is_top_down_peel(const std::vector<Point3>& positions, const TetKey& tet,
-                                    const EdgeKey& edge, const FlatnessOptions& options = {});
+[[nodiscard]] bool is_top_down_peel(const std::vector<Point3>& positions, const Tetrahedron& tet,
+                                    const Edge& edge, const FlatnessOptions& options = {});
 
 /// Types of a set of tets (e.g. the tets of C_α(P)), with per-type counts.
 struct FlatnessReport {
@@ -73,7 +73,7 @@ struct FlatnessReport {
 
 /// Classifies every tet. Complexity: O(|tets|).
 [[nodiscard]] FlatnessReport classify_tets(const std::vector<Point3>& positions,
-                                           const std::vector<TetKey>& tets,
+                                           const std::vector<Tetrahedron>& tets,
                                            const FlatnessOptions& options = {});
 
 /// Whether each step of a sequence is top-down (Prop 7 applies to top-down sequences).

@@ -1,7 +1,7 @@
 #pragma once
 /// \file peel.hpp
 /// The peel step (paper §2.2) and the greedy PEEL loop (§3.4, step 2) on a
-/// SimplicialComplex3, with the exact order documented in docs/peel.md.
+/// PeelableComplex, with the exact order documented in docs/peel.md.
 
 #include <array>
 #include <cstddef>
@@ -11,7 +11,7 @@
 #include <vector>
 
 #include <isopeel/reference/peel_sequence.hpp>
-#include <isopeel/reference/simplicial_complex.hpp>
+#include <isopeel/reference/peelable_complex.hpp>
 #include <isopeel/verify/complex.hpp>
 
 namespace isopeel::reference {
@@ -20,12 +20,12 @@ namespace isopeel::reference {
 /// e is an edge of s, and the only alive triangles containing e are the two triangles of s
 /// on e. (Then no other tetrahedron contains e either: it would bring a third triangle.)
 /// Returns false when e is not an edge of s. Complexity: O(1).
-[[nodiscard]] bool is_peelable(const SimplicialComplex3& k, SimplexId s, SimplexId e);
+[[nodiscard]] bool is_peelable(const PeelableComplex& k, SimplexId s, SimplexId e);
 
 /// Peels s by e: K --e--> K' removes s, its two triangles on e, and e (§2.2). χ is kept
 /// (−1 tetrahedron, −2 triangles, −1 edge). \throws std::invalid_argument when
 /// !is_peelable(k, s, e) (a bug in the caller: nothing is changed). Complexity: O(1).
-void peel_step(SimplicialComplex3& k, SimplexId s, SimplexId e);
+void peel_step(PeelableComplex& k, SimplexId s, SimplexId e);
 
 /// The order in which PEEL picks among the peelable (tetrahedron, edge) pairs. Every order
 /// runs until no tetrahedron is peelable; they differ only in which peel comes next.
@@ -35,7 +35,7 @@ enum class PeelOrder {
   /// Every top-down peel available anywhere is done before any non-top-down one.
   TopDown,
   /// The first peelable edge in a fixed order: smallest tetrahedron id first, then the first
-  /// of its edges in edges_of() order. Ignores geometry (a counter-example order).
+  /// of its edges in verify::edges_of() order. Ignores geometry (a counter-example order).
   Any,
   /// The SMALLEST dihedral angle first, same ties as TopDown (a counter-example order).
   BottomUp,
@@ -61,26 +61,26 @@ struct PeelOptions {
 };
 
 /// A tetrahedron left when no tetrahedron was peelable, and why: for each of its six edges
-/// (edges_of() order) the number of alive triangles on it. It is stuck because no edge has
+/// (verify::edges_of() order) the number of alive triangles on it. It is stuck because no edge has
 /// exactly 2 (every edge of an alive tet carries at least its own 2 triangles).
 struct StuckTetrahedron {
   SimplexId id = 0;
-  TetKey tet{};
-  std::array<EdgeKey, 6> edges{};
+  Tetrahedron tet{};
+  std::array<Edge, 6> edges{};
   std::array<std::uint32_t, 6> edge_triangle_counts{};
 };
 
 /// What PEEL produced.
 struct PeelResult {
   verify::TriangleComplex surface;      ///< the alive triangles at the end: the reconstruction
-  SimplicialComplex3 remaining;         ///< everything left, stuck tetrahedra included
+  PeelableComplex remaining;            ///< everything left, stuck tetrahedra included
   PeelSequence sequence;                ///< order name and steps (point_count, hash, α: caller's)
   ComplexCounts before;                 ///< counts of the input complex
   ComplexCounts after;                  ///< counts of `remaining` (χ equal to before's)
   std::size_t top_down_peels = 0;       ///< steps with is_top_down(dihedral)
   std::size_t other_peels = 0;          ///< the other steps
   std::vector<StuckTetrahedron> stuck;  ///< alive tetrahedra at the end, by id
-  std::vector<EdgeKey> leftover_edges;  ///< alive edges on no alive triangle
+  std::vector<Edge> leftover_edges;     ///< alive edges on no alive triangle
   std::vector<VertexId> leftover_vertices;  ///< vertices of K on no alive triangle
 };
 
@@ -92,7 +92,7 @@ struct PeelResult {
 /// (indexed by vertex id). Asserts internally that χ is unchanged (std::logic_error if not).
 /// \pre positions.size() ≥ k.vertex_count() (else std::invalid_argument).
 /// Complexity: O(T log T + Σ edge degrees) for T tetrahedra.
-[[nodiscard]] PeelResult peel(SimplicialComplex3 k, const PeelOptions& options,
+[[nodiscard]] PeelResult peel(PeelableComplex k, const PeelOptions& options,
                               const std::vector<Point3>& positions);
 
 }  // namespace isopeel::reference

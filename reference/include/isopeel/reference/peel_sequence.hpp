@@ -19,16 +19,15 @@ namespace isopeel::reference {
 /// Index of a point of P (and of the vertex of K at that point).
 using VertexId = verify::VertexId;
 
-/// A tetrahedron as its 4 vertex ids, sorted strictly ascending.
-using TetKey = std::array<VertexId, 4>;
-
-/// An edge as its 2 vertex ids, sorted strictly ascending.
-using EdgeKey = std::array<VertexId, 2>;
+// Simplices are verify's sorted vertex-id tuples.
+using verify::Edge;
+using verify::Tetrahedron;
+using verify::Triangle;
 
 /// One peel K --e--> K' (paper §2.2): remove `tet`, its two triangles on `edge`, and `edge`.
 struct PeelStep {
-  TetKey tet{};    ///< the tetrahedron peeled, sorted ids
-  EdgeKey edge{};  ///< the edge it is peeled by, sorted ids, an edge of `tet`
+  Tetrahedron tet{};  ///< the tetrahedron peeled, sorted ids
+  Edge edge{};        ///< the edge it is peeled by, sorted ids, an edge of `tet`
   /// Interior dihedral angle of `tet` at `edge` in radians, in [0, π]; NaN when unknown
   /// (not recorded). Informative only: validation recomputes it from the points.
   double dihedral = std::numeric_limits<double>::quiet_NaN();
@@ -43,38 +42,5 @@ struct PeelSequence {
   std::string order;            ///< how it was made: "top-down", "any", "bottom-up", "canonical"
   std::vector<PeelStep> steps;  ///< the peels, in order
 };
-
-/// Whether `edge` is one of the six edges of `tet`. O(1).
-[[nodiscard]] inline bool is_edge_of(const TetKey& tet, const EdgeKey& edge) {
-  int found = 0;
-  for (const VertexId v : tet) found += (v == edge[0] || v == edge[1]) ? 1 : 0;
-  return edge[0] != edge[1] && found == 2;
-}
-
-/// The six edges of a tetrahedron as pairs of vertex positions (0..3), in the fixed order
-/// 01, 02, 03, 12, 13, 23. Edge i and edge 5 − i are opposite (vertex-disjoint).
-inline constexpr std::array<std::array<int, 2>, 6> kTetEdgeEnds{
-    {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
-
-/// The six edges of a sorted tet in the order of kTetEdgeEnds.
-[[nodiscard]] inline std::array<EdgeKey, 6> edges_of(const TetKey& tet) {
-  std::array<EdgeKey, 6> edges{};
-  for (std::size_t i = 0; i < edges.size(); ++i) {
-    edges[i] = {tet[static_cast<std::size_t>(kTetEdgeEnds[i][0])],
-                tet[static_cast<std::size_t>(kTetEdgeEnds[i][1])]};
-  }
-  return edges;
-}
-
-/// The edge opposite `edge` in `tet` (the one sharing no vertex with it).
-/// \pre is_edge_of(tet, edge).
-[[nodiscard]] inline EdgeKey opposite_edge(const TetKey& tet, const EdgeKey& edge) {
-  EdgeKey other{};
-  std::size_t n = 0;
-  for (const VertexId v : tet) {
-    if (v != edge[0] && v != edge[1] && n < 2) other[n++] = v;
-  }
-  return other;
-}
 
 }  // namespace isopeel::reference

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include <isopeel/reference/peel_sequence.hpp>
-#include <isopeel/reference/simplicial_complex.hpp>
+#include <isopeel/reference/peelable_complex.hpp>
 #include <isopeel/verify/complex.hpp>
 
 namespace isopeel::reference {
@@ -44,14 +44,13 @@ struct SequenceValidation {
   ComplexCounts after;                       ///< counts after the applied steps
   /// Valid and no tetrahedron left: K --e1..ek--> a 2-complex (Proposition 2's hypothesis).
   bool removes_all_tetrahedra = false;
-  SimplicialComplex3 result;  ///< K after the applied steps
+  PeelableComplex result;  ///< K after the applied steps
   [[nodiscard]] bool valid() const { return !first_invalid.has_value(); }
 };
 
 /// Applies the steps in order with peel_step, stopping at the first one that is not
 /// applicable (see StepProblem). Complexity: O(steps · log |K|) (simplex look-ups).
-[[nodiscard]] SequenceValidation replay_sequence(SimplicialComplex3 k,
-                                                 const PeelSequence& sequence);
+[[nodiscard]] SequenceValidation replay_sequence(PeelableComplex k, const PeelSequence& sequence);
 
 /// "tet not in the complex", "tet already peeled", "edge not in tet", "not peelable".
 [[nodiscard]] const char* to_string(StepProblem problem);
@@ -66,8 +65,8 @@ struct MeshComparison {
   std::size_t unmatched_mesh_vertices = 0;   ///< mesh vertices at no point's coordinates
   std::size_t unmatched_mesh_triangles = 0;  ///< mesh triangles with an unmatched vertex
   std::size_t duplicate_mesh_triangles = 0;  ///< repeats of a vertex triple in the mesh
-  std::vector<TriangleKey> only_in_result;   ///< sorted point-id triples, ascending
-  std::vector<TriangleKey> only_in_mesh;     ///< sorted point-id triples, ascending
+  std::vector<Triangle> only_in_result;      ///< sorted point-id triples, ascending
+  std::vector<Triangle> only_in_mesh;        ///< sorted point-id triples, ascending
 };
 
 /// Compares `result` (triangles on point ids) with a mesh given by its vertex positions and

@@ -37,14 +37,19 @@ struct TriangleComplex {
 };
 
 /// A simplicial complex of dimension ≤ 3 given by explicit simplex lists (paper §2.1: the
-/// α-complex and its peeled subcomplexes, §2.2). Every simplex is a sorted vertex tuple and
-/// every face of a listed simplex is listed too (closed under faces); vertices are the range
-/// [0, vertex_count), all of them 0-simplices.
+/// α-complex and its peeled subcomplexes, §2.2), over vertex ids in [0, vertex_count). As a
+/// complex (what closure() in closure.hpp returns, and what the functions taking one
+/// require): every simplex is a sorted vertex tuple, each list is sorted lexicographically
+/// without repeats, and every face of a listed simplex is listed too (closed under faces).
+/// Ids in the range that are not in `vertices` are not vertices of the complex (e.g. points
+/// merged into an earlier copy).
 struct SimplicialComplex3 {
-  std::size_t vertex_count = 0;
-  std::vector<Edge> edges;              ///< sorted pairs, no repeats
-  std::vector<Triangle> triangles;      ///< sorted triples, no repeats
-  std::vector<Tetrahedron> tetrahedra;  ///< sorted quadruples, no repeats
+  std::size_t vertex_count = 0;  ///< size of the vertex id range
+  // The {} let designated initializers name only some lists (-Wmissing-field-initializers).
+  std::vector<VertexId> vertices{};       ///< the 0-simplices, ascending
+  std::vector<Edge> edges{};              ///< sorted pairs, no repeats
+  std::vector<Triangle> triangles{};      ///< sorted triples, no repeats
+  std::vector<Tetrahedron> tetrahedra{};  ///< sorted quadruples, no repeats
 };
 
 }  // namespace isopeel::verify

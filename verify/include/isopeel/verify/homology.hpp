@@ -19,22 +19,15 @@ struct Betti {
 
 /// The Z/2 Betti numbers of `k`: with n_k the number of k-simplices and r_k the rank over
 /// Z/2 of the boundary matrix ∂_k (k-simplices → (k−1)-simplices), b_k = n_k − r_k − r_{k+1}
-/// (r_0 = r_4 = 0). Ranks by the standard column reduction with a low-pivot lookup, columns
-/// as sorted index lists added mod 2, ∂_3 reduced first and the columns of ∂_2 (then ∂_1)
-/// that are pivots of the higher matrix skipped (they reduce to zero: "clearing").
+/// (r_0 = r_4 = 0), n_0 = |k.vertices|. Ranks by the standard column reduction with a low-pivot
+/// lookup, columns as sorted index lists added mod 2, ∂_3 reduced first and the columns of ∂_2
+/// (then ∂_1) that are pivots of the higher matrix skipped (they reduce to zero: "clearing").
 /// Examples: a point (1,0,0,0); a tetrahedron with its faces (1,0,0,0); its boundary (1,0,1,0);
 /// a torus (1,2,1,0); the projective plane (1,1,1,0) — over Z/2, where H_1 = Z/2 is seen.
-/// \pre every simplex is a sorted tuple of distinct indices < vertex_count, with no repeats.
-/// \throws InputError if a tuple is unsorted or out of range, or a face of a listed simplex
-/// is not listed (not a complex). Complexity: O(n log n) set-up plus the reduction, O(n³)
-/// in the worst case and near-linear on the complexes of reconstruction.
+/// \pre `k` is a complex (complex.hpp), e.g. made by closure().
+/// \throws InputError if a tuple is unsorted or out of range, a simplex is listed twice, or
+/// a face of a listed simplex is not listed (not a complex). Complexity: O(n log n) set-up plus the
+/// reduction, O(n³) in the worst case and near-linear on the complexes of reconstruction.
 [[nodiscard]] Betti betti_numbers_mod2(const SimplicialComplex3& k);
-
-/// The closure of a set of triangles and tetrahedra: a SimplicialComplex3 with all of their
-/// faces (and the vertex range of `vertex_count`). Tuples need not be sorted; repeats are
-/// merged. Complexity: O(n log n).
-[[nodiscard]] SimplicialComplex3 closure(std::size_t vertex_count,
-                                         const std::vector<Triangle>& triangles,
-                                         const std::vector<Tetrahedron>& tetrahedra = {});
 
 }  // namespace isopeel::verify

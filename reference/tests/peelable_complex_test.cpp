@@ -1,5 +1,5 @@
-/// \file simplicial_complex_test.cpp
-/// SimplicialComplex3: closure, counts, incidences, removal rules.
+/// \file peelable_complex_test.cpp
+/// PeelableComplex: counts, ids and incidences of closures, removal rules.
 
 #include <algorithm>
 #include <random>
@@ -9,7 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include <isopeel/reference/simplicial_complex.hpp>
+#include <isopeel/reference/peelable_complex.hpp>
+#include <isopeel/verify/closure.hpp>
 #include <isopeel/verify/errors.hpp>
 
 namespace isopeel::reference {
@@ -17,8 +18,8 @@ namespace {
 
 // One tetrahedron: its closure has C(4,1)=4 vertices, C(4,2)=6 edges, C(4,3)=4 triangles,
 // 1 tetrahedron; χ = 4 − 6 + 4 − 1 = 1 (a ball), by counting faces.
-TEST(SimplicialComplex3, ClosureOfOneTetrahedron) {
-  const SimplicialComplex3 k = SimplicialComplex3::of_tetrahedra(4, {{3, 1, 2, 0}});
+TEST(PeelableComplex, ClosureOfOneTetrahedron) {
+  const PeelableComplex k = PeelableComplex::of_tetrahedra(4, {{3, 1, 2, 0}});
   const ComplexCounts c = k.counts();
   EXPECT_EQ(c.vertices, 4u);
   EXPECT_EQ(c.edges, 6u);
@@ -26,20 +27,20 @@ TEST(SimplicialComplex3, ClosureOfOneTetrahedron) {
   EXPECT_EQ(c.tetrahedra, 1u);
   EXPECT_EQ(c.euler_characteristic, 1);
   // Stored sorted (the input listed 3, 1, 2, 0).
-  EXPECT_EQ(k.tetrahedra()[0], (TetKey{0, 1, 2, 3}));
+  EXPECT_EQ(k.tetrahedra()[0], (Tetrahedron{0, 1, 2, 3}));
   // Each edge of a lone tetrahedron lies on exactly its 2 triangles; each triangle on 1 tet.
   for (SimplexId e = 0; e < 6; ++e) EXPECT_EQ(k.alive_triangle_count(e), 2u);
   for (SimplexId t = 0; t < 4; ++t) EXPECT_EQ(k.alive_tetrahedron_count(t), 1u);
   // Face i of the tet is the one without vertex i, by the documented convention.
   const auto faces = k.tetrahedron_triangles(0);
-  EXPECT_EQ(k.triangles()[faces[0]], (TriangleKey{1, 2, 3}));
-  EXPECT_EQ(k.triangles()[faces[3]], (TriangleKey{0, 1, 2}));
+  EXPECT_EQ(k.triangles()[faces[0]], (Triangle{1, 2, 3}));
+  EXPECT_EQ(k.triangles()[faces[3]], (Triangle{0, 1, 2}));
 }
 
 // Two tetrahedra sharing triangle 012: V=5, E=9 (6+6−3 shared), F=7 (4+4−1), T=2;
 // χ = 5 − 9 + 7 − 2 = 1. Edges 01, 02, 12 lie on 3 triangles (the shared one and one per tet).
-TEST(SimplicialComplex3, TwoTetrahedraSharingATriangle) {
-  const SimplicialComplex3 k = SimplicialComplex3::of_tetrahedra(5, {{0, 1, 2, 3}, {0, 1, 2, 4}});
+TEST(PeelableComplex, TwoTetrahedraSharingATriangle) {
+  const PeelableComplex k = PeelableComplex::of_tetrahedra(5, {{0, 1, 2, 3}, {0, 1, 2, 4}});
   const ComplexCounts c = k.counts();
   EXPECT_EQ(c, (ComplexCounts{5, 9, 7, 2, 1}));
   EXPECT_EQ(k.alive_triangle_count(*k.find_edge(1, 0)), 3u);
@@ -51,12 +52,12 @@ TEST(SimplicialComplex3, TwoTetrahedraSharingATriangle) {
 
 // Extra lower-dimensional simplices are kept: an isolated vertex and a dangling edge.
 // V = 3 (0, 1, 5), E = 1, χ = 3 − 1 = 2 (two components, both contractible).
-TEST(SimplicialComplex3, KeepsIsolatedVerticesAndEdges) {
-  SimplexLists lists;
+TEST(PeelableComplex, KeepsIsolatedVerticesAndEdges) {
+  verify::SimplicialComplex3 lists;
   lists.vertex_count = 6;
   lists.vertices = {5};
   lists.edges = {{1, 0}};
-  const SimplicialComplex3 k(lists);
+  const PeelableComplex k(verify::closure(lists));
   EXPECT_EQ(k.counts(), (ComplexCounts{3, 1, 0, 0, 2}));
   EXPECT_EQ(k.vertices(), (std::vector<VertexId>{0, 1, 5}));
 }
@@ -65,7 +66,7 @@ TEST(SimplicialComplex3, KeepsIsolatedVerticesAndEdges) {
 // of random tetrahedra, triangles and edges over scattered vertex labels (repeats included).
 // Ids are positions in the lexicographic order; find_* returns them for every face and
 // nothing for random non-faces, including vertex ids beyond the range.
-TEST(SimplicialComplex3, SimplicesAndIdsMatchAnIndependentClosure) {
+TEST(PeelableComplex, SimplicesAndIdsMatchAnIndependentClosure) {
   std::mt19937 rng(2009);
   constexpr VertexId kRange = 60;
   std::uniform_int_distribution<VertexId> vertex(0, kRange - 1);
@@ -77,11 +78,11 @@ TEST(SimplicialComplex3, SimplicesAndIdsMatchAnIndependentClosure) {
     }
     return v;
   };
-  SimplexLists lists;
+  verify::SimplicialComplex3 lists;
   lists.vertex_count = kRange;
-  std::set<TetKey> tets;
-  std::set<TriangleKey> triangles;
-  std::set<EdgeKey> edges;
+  std::set<Tetrahedron> tets;
+  std::set<Triangle> triangles;
+  std::set<Edge> edges;
   const auto add_triangle = [&](std::vector<VertexId> v) {
     std::sort(v.begin(), v.end());
     triangles.insert({v[0], v[1], v[2]});
@@ -112,15 +113,15 @@ TEST(SimplicialComplex3, SimplicesAndIdsMatchAnIndependentClosure) {
     lists.edges.push_back({v[0], v[1]});
     edges.insert({std::min(v[0], v[1]), std::max(v[0], v[1])});
   }
-  const SimplicialComplex3 k(lists);
-  EXPECT_EQ(k.tetrahedra(), std::vector<TetKey>(tets.begin(), tets.end()));
-  EXPECT_EQ(k.triangles(), std::vector<TriangleKey>(triangles.begin(), triangles.end()));
-  EXPECT_EQ(k.edges(), std::vector<EdgeKey>(edges.begin(), edges.end()));
+  const PeelableComplex k(verify::closure(lists));
+  EXPECT_EQ(k.tetrahedra(), std::vector<Tetrahedron>(tets.begin(), tets.end()));
+  EXPECT_EQ(k.triangles(), std::vector<Triangle>(triangles.begin(), triangles.end()));
+  EXPECT_EQ(k.edges(), std::vector<Edge>(edges.begin(), edges.end()));
   for (SimplexId e = 0; e < k.edges().size(); ++e) {
     EXPECT_EQ(k.find_edge(k.edges()[e][1], k.edges()[e][0]), e);
   }
   for (SimplexId t = 0; t < k.triangles().size(); ++t) {
-    const TriangleKey& key = k.triangles()[t];
+    const Triangle& key = k.triangles()[t];
     EXPECT_EQ(k.find_triangle({key[2], key[0], key[1]}), t);
     // The triangle's edges, in the documented order {v0v1, v0v2, v1v2}.
     EXPECT_EQ(k.triangle_edges(t),
@@ -128,7 +129,7 @@ TEST(SimplicialComplex3, SimplicesAndIdsMatchAnIndependentClosure) {
                                         *k.find_edge(key[1], key[2])}));
   }
   for (SimplexId s = 0; s < k.tetrahedra().size(); ++s) {
-    const TetKey& key = k.tetrahedra()[s];
+    const Tetrahedron& key = k.tetrahedra()[s];
     EXPECT_EQ(k.find_tetrahedron({key[3], key[1], key[0], key[2]}), s);
   }
   for (int i = 0; i < 200; ++i) {
@@ -145,15 +146,24 @@ TEST(SimplicialComplex3, SimplicesAndIdsMatchAnIndependentClosure) {
   EXPECT_FALSE(k.find_triangle({kRange, kRange + 1, kRange + 2}).has_value());
 }
 
-TEST(SimplicialComplex3, RejectsBadSimplices) {
-  EXPECT_THROW((void)SimplicialComplex3::of_tetrahedra(4, {{0, 1, 1, 2}}), InputError);
-  EXPECT_THROW((void)SimplicialComplex3::of_tetrahedra(3, {{0, 1, 2, 3}}), InputError);
+// Bad simplices are verify::closure's to refuse (verify/tests/closure_test.cpp); the
+// constructor refuses lists that are not sorted or not closed under faces.
+TEST(PeelableComplex, RejectsListsThatAreNotAComplex) {
+  // Edge (1, 0) unsorted.
+  EXPECT_THROW(PeelableComplex({.vertex_count = 2, .vertices = {0, 1}, .edges = {{1, 0}}}),
+               std::invalid_argument);
+  // Triangle 012 without its edge 12.
+  EXPECT_THROW(PeelableComplex({.vertex_count = 3,
+                                .vertices = {0, 1, 2},
+                                .edges = {{0, 1}, {0, 2}},
+                                .triangles = {{0, 1, 2}}}),
+               std::invalid_argument);
 }
 
 // Removal keeps a complex: a triangle of an alive tet and an edge of an alive triangle
 // cannot go; after the tet goes, its face can.
-TEST(SimplicialComplex3, RemovalKeepsClosure) {
-  SimplicialComplex3 k = SimplicialComplex3::of_tetrahedra(4, {{0, 1, 2, 3}});
+TEST(PeelableComplex, RemovalKeepsClosure) {
+  PeelableComplex k = PeelableComplex::of_tetrahedra(4, {{0, 1, 2, 3}});
   const SimplexId t = *k.find_triangle({0, 1, 2});
   const SimplexId e = *k.find_edge(0, 1);
   EXPECT_THROW(k.remove_triangle(t), std::invalid_argument);

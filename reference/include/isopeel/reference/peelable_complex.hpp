@@ -1,9 +1,9 @@
 #pragma once
-/// \file simplicial_complex.hpp
-/// An explicit simplicial 3-complex K (paper §2.2): vertices, edges, triangles and
-/// tetrahedra as sorted vertex-id tuples, with the incidences a peel needs
-/// (edge → triangles, triangle → tetrahedra) and alive flags, so that peeling removes
-/// simplices in place. Indices only: coordinates live beside the complex.
+/// \file peelable_complex.hpp
+/// A simplicial 3-complex K (paper §2.2) that can be peeled: verify's SimplicialComplex3 (the
+/// simplices as sorted vertex-id tuples) with the incidences a peel needs (edge → triangles,
+/// triangle → tetrahedra) and alive flags, so that peeling removes simplices in place.
+/// Indices only: coordinates live beside the complex.
 
 #include <array>
 #include <cstddef>
@@ -14,15 +14,13 @@
 
 #include <isopeel/reference/peel_sequence.hpp>
 #include <isopeel/verify/complex.hpp>
+#include <isopeel/verify/compressed_rows.hpp>
 
 namespace isopeel::reference {
 
-/// Index of an edge, triangle or tetrahedron of a SimplicialComplex3 (into edges(),
+/// Index of an edge, triangle or tetrahedron of a PeelableComplex (into edges(),
 /// triangles(), tetrahedra()). Ids never change: removal only clears the alive flag.
 using SimplexId = std::uint32_t;
-
-/// A triangle as its 3 vertex ids, sorted strictly ascending.
-using TriangleKey = std::array<VertexId, 3>;
 
 /// Numbers of simplices of each dimension and χ = V − E + F − T.
 struct ComplexCounts {
@@ -35,45 +33,38 @@ struct ComplexCounts {
   friend bool operator==(const ComplexCounts&, const ComplexCounts&) = default;
 };
 
-/// The simplices a complex is built from. Every simplex is given by its vertex ids in any
-/// order; the complex is the closure (every face of every listed simplex is added), so
-/// listing the tetrahedra alone is enough for a pure 3-complex.
-struct SimplexLists {
-  std::size_t vertex_count = 0;        ///< size of the vertex id range [0, vertex_count)
-  std::vector<VertexId> vertices;      ///< extra vertices (e.g. isolated ones)
-  std::vector<EdgeKey> edges;          ///< extra edges
-  std::vector<TriangleKey> triangles;  ///< extra triangles
-  std::vector<TetKey> tetrahedra;      ///< the tetrahedra
-};
-
 /// A finite simplicial 3-complex K with removable simplices.
 ///
-/// Invariants: each simplex is stored once as a sorted tuple; edges(), triangles() and
-/// tetrahedra() are sorted lexicographically (so ids follow the vertex ids, which makes
-/// every order derived from ids deterministic); the alive simplices always form a complex
-/// (closed under faces): remove_* refuse to remove a face of an alive simplex.
-/// Vertices are never removed (a peel deletes no vertex, §2.2).
-class SimplicialComplex3 {
+/// Invariants: the simplices are those of a verify::SimplicialComplex3 (each stored once as
+/// a sorted tuple; edges(), triangles() and tetrahedra() sorted lexicographically, so ids
+/// follow the vertex ids, which makes every order derived from ids deterministic); the alive
+/// simplices always form a complex (closed under faces): remove_* refuse to remove a face of
+/// an alive simplex. Vertices are never removed (a peel deletes no vertex, §2.2).
+class PeelableComplex {
  public:
-  SimplicialComplex3() = default;
+  PeelableComplex() = default;
 
-  /// The closure of `lists`: all listed simplices and all their faces, all alive.
-  /// \throws InputError when a simplex repeats a vertex or names a vertex ≥ vertex_count.
-  /// Complexity: O(vertex_count + n log b) for n simplices, b the most simplices of one
-  /// dimension sharing a smallest vertex (a counting sort by smallest vertex, then small sorts).
-  explicit SimplicialComplex3(SimplexLists lists);
+  /// The complex `k` with its incidences, every simplex alive.
+  /// \pre `k` is a complex (verify/complex.hpp), as verify::closure() returns it;
+  /// \throws std::invalid_argument when a tuple or a list is not sorted, or a face of a
+  /// listed simplex is missing. Complexity: O(vertex_count + n log b) for n simplices, b the
+  /// most simplices of one dimension sharing a smallest vertex (binary searches in buckets).
+  explicit PeelableComplex(verify::SimplicialComplex3 k);
 
-  /// The closure of the given tetrahedra (a pure 3-complex): shorthand for the constructor.
-  [[nodiscard]] static SimplicialComplex3 of_tetrahedra(std::size_t vertex_count,
-                                                        std::vector<TetKey> tetrahedra);
+  /// The closure of the given tetrahedra (a pure 3-complex, verify::closure()), peelable.
+  /// \throws InputError as verify::closure() does.
+  [[nodiscard]] static PeelableComplex of_tetrahedra(std::size_t vertex_count,
+                                                     std::vector<Tetrahedron> tetrahedra);
 
+  /// All simplices of K, alive or not: ids index its lists.
+  [[nodiscard]] const verify::SimplicialComplex3& simplices() const { return k_; }
   /// Size of the vertex id range (not the number of vertices of K; see counts()).
-  [[nodiscard]] std::size_t vertex_count() const { return vertex_count_; }
+  [[nodiscard]] std::size_t vertex_count() const { return k_.vertex_count; }
   /// The vertices of K, sorted.
-  [[nodiscard]] const std::vector<VertexId>& vertices() const { return vertices_; }
-  [[nodiscard]] const std::vector<EdgeKey>& edges() const { return edges_; }
-  [[nodiscard]] const std::vector<TriangleKey>& triangles() const { return triangles_; }
-  [[nodiscard]] const std::vector<TetKey>& tetrahedra() const { return tetrahedra_; }
+  [[nodiscard]] const std::vector<VertexId>& vertices() const { return k_.vertices; }
+  [[nodiscard]] const std::vector<Edge>& edges() const { return k_.edges; }
+  [[nodiscard]] const std::vector<Triangle>& triangles() const { return k_.triangles; }
+  [[nodiscard]] const std::vector<Tetrahedron>& tetrahedra() const { return k_.tetrahedra; }
 
   /// Ids of the edges of triangle `t`, in the order {v0v1, v0v2, v1v2}.
   [[nodiscard]] const std::array<SimplexId, 3>& triangle_edges(SimplexId t) const {
@@ -83,14 +74,19 @@ class SimplicialComplex3 {
   [[nodiscard]] const std::array<SimplexId, 4>& tetrahedron_triangles(SimplexId s) const {
     return tetrahedron_triangles_[s];
   }
-  /// Ids of the edges of tetrahedron `s`, in the order of edges_of(): 01, 02, 03, 12, 13, 23.
+  /// Ids of the edges of tetrahedron `s`, in the order of verify::edges_of(): 01, 02, 03, 12,
+  /// 13, 23.
   [[nodiscard]] const std::array<SimplexId, 6>& tetrahedron_edges(SimplexId s) const {
     return tetrahedron_edges_[s];
   }
   /// All triangles (alive or not) that contain edge `e`.
-  [[nodiscard]] std::span<const SimplexId> edge_triangles(SimplexId e) const;
+  [[nodiscard]] std::span<const SimplexId> edge_triangles(SimplexId e) const {
+    return edge_triangles_.row(e);
+  }
   /// All tetrahedra (alive or not) that contain triangle `t`.
-  [[nodiscard]] std::span<const SimplexId> triangle_tetrahedra(SimplexId t) const;
+  [[nodiscard]] std::span<const SimplexId> triangle_tetrahedra(SimplexId t) const {
+    return triangle_tetrahedra_.row(t);
+  }
 
   [[nodiscard]] bool edge_alive(SimplexId e) const { return edge_alive_[e] != 0; }
   [[nodiscard]] bool triangle_alive(SimplexId t) const { return triangle_alive_[t] != 0; }
@@ -107,8 +103,8 @@ class SimplicialComplex3 {
   /// Id of a simplex given by its vertices in any order, if it is in K (alive or not).
   /// O(log b): binary search among the b simplices that share its smallest vertex.
   [[nodiscard]] std::optional<SimplexId> find_edge(VertexId a, VertexId b) const;
-  [[nodiscard]] std::optional<SimplexId> find_triangle(TriangleKey t) const;
-  [[nodiscard]] std::optional<SimplexId> find_tetrahedron(TetKey s) const;
+  [[nodiscard]] std::optional<SimplexId> find_triangle(Triangle t) const;
+  [[nodiscard]] std::optional<SimplexId> find_tetrahedron(Tetrahedron s) const;
 
   /// Counts of the alive simplices and χ. O(1).
   [[nodiscard]] ComplexCounts counts() const;
@@ -129,19 +125,15 @@ class SimplicialComplex3 {
   [[nodiscard]] verify::TriangleComplex alive_triangles() const;
 
  private:
-  std::size_t vertex_count_ = 0;
-  std::vector<VertexId> vertices_;
-  std::vector<EdgeKey> edges_;
-  std::vector<TriangleKey> triangles_;
-  std::vector<TetKey> tetrahedra_;
+  verify::SimplicialComplex3 k_;
   // The edges whose first (smallest) vertex is v are [edge_first_[v], edge_first_[v + 1]);
-  // likewise for triangles and tetrahedra (size vertex_count_ + 1).
-  std::vector<SimplexId> edge_first_, triangle_first_, tetrahedron_first_;
+  // likewise for triangles and tetrahedra (size vertex_count + 1).
+  std::vector<std::size_t> edge_first_, triangle_first_, tetrahedron_first_;
   std::vector<std::array<SimplexId, 3>> triangle_edges_;
   std::vector<std::array<SimplexId, 4>> tetrahedron_triangles_;
   std::vector<std::array<SimplexId, 6>> tetrahedron_edges_;
-  std::vector<SimplexId> edge_triangle_offsets_, edge_triangle_ids_;  // CSR
-  std::vector<SimplexId> triangle_tet_offsets_, triangle_tet_ids_;    // CSR
+  verify::CompressedRows<SimplexId> edge_triangles_;       // row e: the triangles on edge e
+  verify::CompressedRows<SimplexId> triangle_tetrahedra_;  // row t: the tetrahedra on t
   std::vector<std::uint8_t> edge_alive_, triangle_alive_, tetrahedron_alive_;
   std::vector<std::uint32_t> edge_alive_triangles_, triangle_alive_tetrahedra_;
   std::size_t alive_edges_ = 0, alive_triangles_ = 0, alive_tetrahedra_ = 0;
