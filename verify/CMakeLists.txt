@@ -13,6 +13,7 @@ isopeel_library(verify SOURCES
   src/homology.cpp
   src/openmesh_interop.cpp
   src/coincident_vertices.cpp
+  src/point_grid.cpp
   src/polygon_mesh.cpp
   src/mesh_reader.cpp
   src/io/text_lines.cpp
@@ -35,6 +36,7 @@ if(ISOPEEL_BUILD_TESTS)
     tests/closure_test.cpp
     tests/topology_test.cpp
     tests/orientation_test.cpp
+    tests/point_grid_test.cpp
     tests/expectation_test.cpp
     tests/homology_test.cpp
     tests/openmesh_interop_test.cpp

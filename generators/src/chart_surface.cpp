@@ -4,10 +4,10 @@
 #include <limits>
 
 #include <isopeel/generators/chart_surface.hpp>
-#include <isopeel/generators/nearest_neighbours.hpp>
 #include <isopeel/generators/random.hpp>
 #include <isopeel/generators/reach.hpp>
 #include <isopeel/verify/errors.hpp>
+#include <isopeel/verify/point_grid.hpp>
 
 #include "gauss_legendre.hpp"
 #include "vec3.hpp"
@@ -88,7 +88,7 @@ ChartSurface::ChartSurface(ChartDefinition definition) : def_(std::move(definiti
     hi[k] += margin;
   }
   box_ = {lo, hi};
-  guess_grid_ = std::make_shared<const PointGrid>(points);
+  guess_grid_ = std::make_shared<const verify::PointGrid>(points);
 }
 
 void ChartSurface::derivatives(double u, double v, Point3& su, Point3& sv) const {
@@ -302,7 +302,7 @@ SurfacePoint ChartSurface::random_point(Engine& engine) const {
   return {evaluate(p.u, p.v), normal(p.u, p.v)};
 }
 
-ReferenceMesh ChartSurface::reference_mesh(std::size_t resolution) const {
+verify::TriangleMesh ChartSurface::reference_mesh(std::size_t resolution) const {
   if (resolution < 8) {
     throw InputError(def_.name + ": reference mesh resolution must be at least 8, got " +
                      std::to_string(resolution));
@@ -348,7 +348,7 @@ ChartMesh ChartSurface::grid_mesh(const std::vector<double>& us,
   const std::size_t rows = d.v_periodic ? nv : nv + 1;
   std::vector<std::int64_t> id(cols * rows, -1);
   ChartMesh result;
-  ReferenceMesh& mesh = result.mesh;
+  verify::TriangleMesh& mesh = result.mesh;
   std::int64_t pole0 = -1, pole1 = -1;
   auto vertex = [&](std::size_t i, std::size_t j) -> verify::VertexId {
     if (i == nu && d.u_sides != USides::Open) {

@@ -11,7 +11,7 @@ namespace isopeel::generators::detail {
 namespace {
 
 /// Drops the vertices no triangle uses, renumbering the rest in order of first use.
-void drop_unused_vertices(ReferenceMesh& mesh) {
+void drop_unused_vertices(verify::TriangleMesh& mesh) {
   std::vector<std::int64_t> remap(mesh.positions.size(), -1);
   std::vector<Point3> positions;
   for (auto& t : mesh.complex.triangles) {
@@ -29,7 +29,7 @@ void drop_unused_vertices(ReferenceMesh& mesh) {
 
 }  // namespace
 
-void clip_mesh(ReferenceMesh& mesh, const std::vector<double>& level, const CutPoint& cut) {
+void clip_mesh(verify::TriangleMesh& mesh, const std::vector<double>& level, const CutPoint& cut) {
   std::unordered_map<std::uint64_t, verify::VertexId> cuts;
   std::unordered_map<verify::VertexId, verify::VertexId> on_cut;  ///< removed vertex → its cut
   const auto cut_vertex = [&](verify::VertexId a, verify::VertexId b) {

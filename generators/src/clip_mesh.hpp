@@ -19,6 +19,6 @@ using CutPoint = std::function<Point3(verify::VertexId inside, verify::VertexId 
 /// a cut point within 1e-9 of the edge's length from an end lying on the cut is shared by all
 /// edges of that end, and the degenerate pieces are dropped).
 /// Vertices no triangle uses any more are dropped. Complexity: O(triangles).
-void clip_mesh(ReferenceMesh& mesh, const std::vector<double>& level, const CutPoint& cut);
+void clip_mesh(verify::TriangleMesh& mesh, const std::vector<double>& level, const CutPoint& cut);
 
 }  // namespace isopeel::generators::detail

@@ -6,9 +6,9 @@
 #include <utility>
 
 #include <isopeel/generators/holed_chart_surface.hpp>
-#include <isopeel/generators/nearest_neighbours.hpp>
 #include <isopeel/generators/reach.hpp>
 #include <isopeel/verify/errors.hpp>
+#include <isopeel/verify/point_grid.hpp>
 
 #include "clip_mesh.hpp"
 #include "gauss_legendre.hpp"
@@ -115,7 +115,7 @@ HoledChartSurface::HoledChartSurface(HoledChartDefinition definition)
     guess_parameters_.push_back(p);
     points.push_back(def_.chart->evaluate(p.u, p.v));
   }
-  guess_grid_ = std::make_shared<const PointGrid>(points);
+  guess_grid_ = std::make_shared<const verify::PointGrid>(points);
 }
 
 double HoledChartSurface::rim_angle(const Point3& query) const {
@@ -171,7 +171,7 @@ SurfacePoint HoledChartSurface::random_point(Engine& engine) const {
   }
 }
 
-ReferenceMesh HoledChartSurface::reference_mesh(std::size_t resolution) const {
+verify::TriangleMesh HoledChartSurface::reference_mesh(std::size_t resolution) const {
   if (resolution < 8) {
     throw InputError(def_.name + ": reference mesh resolution must be at least 8, got " +
                      std::to_string(resolution));

@@ -4,10 +4,10 @@
 #include <unordered_map>
 
 #include <isopeel/generators/implicit_surface.hpp>
-#include <isopeel/generators/nearest_neighbours.hpp>
 #include <isopeel/generators/random.hpp>
 #include <isopeel/generators/reach.hpp>
 #include <isopeel/verify/errors.hpp>
+#include <isopeel/verify/point_grid.hpp>
 
 #include "mesh_area.hpp"
 #include "vec3.hpp"
@@ -27,7 +27,7 @@ ImplicitSurface::ImplicitSurface(ImplicitDefinition definition) : def_(std::move
                            sampling_mesh_.positions[t[2]]);
     cumulative_area_.push_back(total);
   }
-  vertex_grid_ = std::make_shared<const PointGrid>(sampling_mesh_.positions);
+  vertex_grid_ = std::make_shared<const verify::PointGrid>(sampling_mesh_.positions);
 }
 
 Point3 ImplicitSurface::gradient(const Point3& x) const {
@@ -101,7 +101,7 @@ SurfacePoint ImplicitSurface::random_point(Engine& engine) const {
   return {x, normalized(gradient(x))};
 }
 
-ReferenceMesh ImplicitSurface::reference_mesh(std::size_t resolution) const {
+verify::TriangleMesh ImplicitSurface::reference_mesh(std::size_t resolution) const {
   if (resolution < 8) {
     throw InputError(def_.name + ": reference mesh resolution must be at least 8, got " +
                      std::to_string(resolution));
@@ -128,7 +128,7 @@ ReferenceMesh ImplicitSurface::reference_mesh(std::size_t resolution) const {
     f[index] = value(position(index));
     if (f[index] == 0.0) f[index] = 1e-300;  // zeros count as outside
   }
-  ReferenceMesh mesh;
+  verify::TriangleMesh mesh;
   std::unordered_map<std::uint64_t, verify::VertexId> edge_vertex;
   const auto crossing = [&](std::size_t a, std::size_t b) {
     const std::uint64_t key = (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);

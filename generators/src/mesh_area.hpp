@@ -12,7 +12,7 @@ namespace isopeel::generators::detail {
   return 0.5 * norm(cross(b - a, c - a));
 }
 
-[[nodiscard]] inline double mesh_area(const ReferenceMesh& mesh) {
+[[nodiscard]] inline double mesh_area(const verify::TriangleMesh& mesh) {
   double total = 0.0;
   for (const auto& t : mesh.complex.triangles) {
     total += triangle_area(mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]]);

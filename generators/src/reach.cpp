@@ -5,8 +5,8 @@
 #include <map>
 #include <utility>
 
-#include <isopeel/generators/nearest_neighbours.hpp>
 #include <isopeel/generators/reach.hpp>
+#include <isopeel/verify/point_grid.hpp>
 
 #include "vec3.hpp"
 
@@ -141,7 +141,7 @@ ReachEstimate estimate_reach_parts(const Surface& surface, const ReachOptions& o
   // answer. Grow the search radius until it exceeds twice the best ratio found.
   const auto box = surface.bounding_box();
   const double diagonal = distance(box[0], box[1]);
-  const PointGrid grid(s.points);
+  const verify::PointGrid grid(s.points);
   double cap = result.boundary_reach / 2.0;  // only values below the boundary term matter
   double radius = std::min(8.0 * grid.cell_size(), 2.0 * cap);
   double best = kInfinity;

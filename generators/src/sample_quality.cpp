@@ -6,6 +6,7 @@
 #include <isopeel/generators/reach.hpp>
 #include <isopeel/generators/sample_quality.hpp>
 #include <isopeel/verify/errors.hpp>
+#include <isopeel/verify/point_grid.hpp>
 
 #include "vec3.hpp"
 
@@ -32,7 +33,7 @@ SampleQuality measure_sample(const Surface& surface, const std::vector<Point3>& 
   q.evaluation_points = options.evaluation_points != 0
                             ? options.evaluation_points
                             : std::max<std::size_t>(16 * points.size(), 20000);
-  const PointGrid grid(points);
+  const verify::PointGrid grid(points);
   Engine engine(options.evaluation_seed);
   for (std::size_t i = 0; i < q.evaluation_points; ++i) {
     const Point3 x = surface.random_point(engine).point;

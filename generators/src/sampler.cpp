@@ -2,10 +2,10 @@
 #include <cmath>
 #include <numbers>
 
-#include <isopeel/generators/nearest_neighbours.hpp>
 #include <isopeel/generators/random.hpp>
 #include <isopeel/generators/sampler.hpp>
 #include <isopeel/verify/errors.hpp>
+#include <isopeel/verify/point_grid.hpp>
 
 #include "vec3.hpp"
 
@@ -41,7 +41,7 @@ namespace {
 Sample poisson(const Surface& surface, const SamplerOptions& options, Engine& engine) {
   Sample s;
   s.spacing = std::sqrt(2.0 * surface.area() / (std::numbers::pi * static_cast<double>(options.n)));
-  PointGrid grid(s.spacing);
+  verify::PointGrid grid(s.spacing);
   const std::size_t darts = 40 * options.n;
   for (std::size_t dart = 0; dart < darts && s.points.size() < options.n; ++dart) {
     const SurfacePoint p = surface.random_point(engine);

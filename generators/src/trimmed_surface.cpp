@@ -75,8 +75,8 @@ SurfacePoint TrimmedSurface::random_point(Engine& engine) const {
   }
 }
 
-ReferenceMesh TrimmedSurface::reference_mesh(std::size_t resolution) const {
-  ReferenceMesh mesh = def_.base->reference_mesh(resolution);
+verify::TriangleMesh TrimmedSurface::reference_mesh(std::size_t resolution) const {
+  verify::TriangleMesh mesh = def_.base->reference_mesh(resolution);
   for (const auto& hole : def_.holes) {
     const auto level = [&](const Point3& x) {
       const Point3 d = x - hole.center;

@@ -9,10 +9,10 @@
 
 #include <isopeel/generators/catalog.hpp>
 #include <isopeel/generators/holed_chart_surface.hpp>
-#include <isopeel/generators/nearest_neighbours.hpp>
 #include <isopeel/generators/random.hpp>
 #include <isopeel/generators/reach.hpp>
 #include <isopeel/generators/trimmed_surface.hpp>
+#include <isopeel/verify/point_grid.hpp>
 
 namespace isopeel::generators {
 namespace {
@@ -40,7 +40,7 @@ TEST(Area, ChartsMatchClosedForms) {
 // The sphere-with-holes area is a closed form (4πR² − h 2πR²(1 − cos a)); compare it with the
 // area of its clipped reference mesh, an independent computation (inscribed triangles: the
 // mesh area is below the true one by O(h²), here < 0.2%).
-double mesh_area(const ReferenceMesh& mesh) {
+double mesh_area(const verify::TriangleMesh& mesh) {
   double area = 0.0;
   for (const auto& t : mesh.complex.triangles) {
     const auto& a = mesh.positions[t[0]];
@@ -198,7 +198,7 @@ std::size_t far_apart_close_pairs(const HoledChartSurface& s, bool with_hole) {
     const double twisted = (pi - std::abs(a.u - b.u)) + periodic(a.v - (pi - b.v));
     return std::min(direct, twisted);
   };
-  const PointGrid grid(points);
+  const verify::PointGrid grid(points);
   std::size_t found = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     grid.for_each_within(points[i], 0.02, [&](std::size_t j) {

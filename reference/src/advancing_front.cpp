@@ -10,8 +10,8 @@
 
 namespace isopeel::reference {
 
-ReconstructedMesh advancing_front(const std::vector<Point3>& points,
-                                  const AdvancingFrontOptions& options) {
+verify::TriangleMesh advancing_front(const std::vector<Point3>& points,
+                                     const AdvancingFrontOptions& options) {
   detail::check_reconstruction_input(points, "advancing-front reconstruction");
   using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
   std::vector<Kernel::Point_3> cgal_points;
@@ -23,7 +23,7 @@ ReconstructedMesh advancing_front(const std::vector<Point3>& points,
                                                std::back_inserter(facets),
                                                options.radius_ratio_bound, options.beta);
 
-  ReconstructedMesh mesh;
+  verify::TriangleMesh mesh;
   mesh.positions = points;
   mesh.complex.vertex_count = points.size();
   mesh.complex.triangles.reserve(facets.size());

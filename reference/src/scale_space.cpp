@@ -10,7 +10,8 @@
 
 namespace isopeel::reference {
 
-ReconstructedMesh scale_space(const std::vector<Point3>& points, const ScaleSpaceOptions& options) {
+verify::TriangleMesh scale_space(const std::vector<Point3>& points,
+                                 const ScaleSpaceOptions& options) {
   detail::check_reconstruction_input(points, "scale-space reconstruction");
   using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
   using Reconstruction = CGAL::Scale_space_surface_reconstruction_3<Kernel>;
@@ -25,7 +26,7 @@ ReconstructedMesh scale_space(const std::vector<Point3>& points, const ScaleSpac
   reconstruction.reconstruct_surface(
       Mesher(options.maximum_facet_length, options.radius_ratio_bound, options.beta));
 
-  ReconstructedMesh mesh;
+  verify::TriangleMesh mesh;
   mesh.positions = points;  // the points keep their order across scales: interpolate the input
   mesh.complex.vertex_count = points.size();
   mesh.complex.triangles.reserve(reconstruction.number_of_facets());

@@ -34,7 +34,7 @@ std::vector<Point3> fibonacci_sphere(std::size_t n) {
   return points;
 }
 
-void expect_sphere(const isopeel::reference::ReconstructedMesh& mesh, std::size_t n) {
+void expect_sphere(const isopeel::verify::TriangleMesh& mesh, std::size_t n) {
   EXPECT_EQ(mesh.positions.size(), n);
   EXPECT_EQ(mesh.complex.vertex_count, n);
   const auto t = isopeel::verify::topology(mesh.complex);

@@ -15,9 +15,11 @@
 
 #include <isopeel/generators/surface.hpp>
 
-namespace isopeel::generators {
-
+namespace isopeel::verify {
 class PointGrid;
+}  // namespace isopeel::verify
+
+namespace isopeel::generators {
 
 /// How the u sides of the parameter rectangle are identified.
 enum class USides { Open, Periodic, Twisted };
@@ -39,7 +41,7 @@ struct ChartParameters {
 /// A reference mesh of a chart with the parameters of each vertex (for a vertex on a seam or
 /// a pole, those of one of its preimages).
 struct ChartMesh {
-  ReferenceMesh mesh;
+  verify::TriangleMesh mesh;
   std::vector<ChartParameters> parameters;
 };
 
@@ -72,7 +74,7 @@ class ChartSurface final : public Surface {
   }
   /// `resolution` columns along u, and rows along v in proportion to the lengths of the two
   /// parameter directions (at least 4). Seams and poles share vertices.
-  [[nodiscard]] ReferenceMesh reference_mesh(std::size_t resolution) const override;
+  [[nodiscard]] verify::TriangleMesh reference_mesh(std::size_t resolution) const override;
   /// The grid mesh on the parameter lines u = us[i], v = vs[j], seams and poles sharing
   /// vertices. \pre us and vs increasing, from u0 to u1 and v0 to v1, at least 2 lines each;
   /// for twisted u sides vs symmetric (vs[n − j] = v0 + v1 − vs[j]). Complexity: O(|us|·|vs|).
@@ -108,7 +110,7 @@ class ChartSurface final : public Surface {
   double jacobian_bound_ = 0.0;
   std::array<Point3, 2> box_{};
   std::vector<Parameters> guess_parameters_;
-  std::shared_ptr<const PointGrid> guess_grid_;
+  std::shared_ptr<const verify::PointGrid> guess_grid_;
   mutable std::once_flag reach_once_;
   mutable double numeric_reach_ = 0.0;
 };

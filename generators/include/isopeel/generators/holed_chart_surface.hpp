@@ -12,9 +12,11 @@
 
 #include <isopeel/generators/chart_surface.hpp>
 
-namespace isopeel::generators {
-
+namespace isopeel::verify {
 class PointGrid;
+}  // namespace isopeel::verify
+
+namespace isopeel::generators {
 
 /// The open ellipse ((u − u_c)/a_u)² + ((v − v_c)/a_v)² < 1 of the parameter plane.
 struct ParameterEllipse {
@@ -58,7 +60,7 @@ class HoledChartSurface final : public Surface {
   /// way (mirrored rows on a twisted chart), clipped along the ellipse: cut vertices at the
   /// exact parameter crossing of each cut edge, so the boundary loop lies on S(∂E).
   /// \pre resolution ≥ 8.
-  [[nodiscard]] ReferenceMesh reference_mesh(std::size_t resolution) const override;
+  [[nodiscard]] verify::TriangleMesh reference_mesh(std::size_t resolution) const override;
   /// The chart's samples with parameters outside the hole (exactly area-uniform).
   [[nodiscard]] SurfacePoint random_point(Engine& engine) const override;
   [[nodiscard]] std::array<Point3, 2> bounding_box() const override {
@@ -74,7 +76,7 @@ class HoledChartSurface final : public Surface {
   HoledChartDefinition def_;
   double area_ = 0.0;
   std::vector<ChartParameters> guess_parameters_;
-  std::shared_ptr<const PointGrid> guess_grid_;
+  std::shared_ptr<const verify::PointGrid> guess_grid_;
   mutable std::once_flag reach_once_;
   mutable double numeric_reach_ = 0.0;
 };

@@ -14,9 +14,11 @@
 
 #include <isopeel/generators/surface.hpp>
 
-namespace isopeel::generators {
-
+namespace isopeel::verify {
 class PointGrid;
+}  // namespace isopeel::verify
+
+namespace isopeel::generators {
 
 struct ImplicitDefinition {
   std::string name;
@@ -42,7 +44,7 @@ class ImplicitSurface final : public Surface {
   [[nodiscard]] double reach_lower_bound() const override;
   [[nodiscard]] bool reach_bound_is_proven() const override { return false; }
   /// Marching tetrahedra with `resolution` cubes along the longest side of the box.
-  [[nodiscard]] ReferenceMesh reference_mesh(std::size_t resolution) const override;
+  [[nodiscard]] verify::TriangleMesh reference_mesh(std::size_t resolution) const override;
   /// A point of the sampling mesh drawn by area, then projected onto Σ: area-uniform up to
   /// the O(h²) distortion of that projection (h the sampling-mesh spacing).
   [[nodiscard]] SurfacePoint random_point(Engine& engine) const override;
@@ -55,9 +57,9 @@ class ImplicitSurface final : public Surface {
 
  private:
   ImplicitDefinition def_;
-  ReferenceMesh sampling_mesh_;
+  verify::TriangleMesh sampling_mesh_;
   std::vector<double> cumulative_area_;
-  std::shared_ptr<const PointGrid> vertex_grid_;
+  std::shared_ptr<const verify::PointGrid> vertex_grid_;
   mutable std::once_flag area_once_, reach_once_;
   mutable double area_ = 0.0, numeric_reach_ = 0.0;
 };

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include <isopeel/verify/complex.hpp>
+#include <isopeel/verify/triangle_mesh.hpp>
 
 namespace isopeel::generators {
 
@@ -67,13 +68,6 @@ struct ClosestPoint {
   bool on_boundary = false;  ///< `point` lies on ∂Σ (the projection was clamped there)
 };
 
-/// A fine triangulation of Σ: vertices on Σ, seams identified exactly (no duplicated seam
-/// vertices), so that verify::topology(complex) has the topology of truth().
-struct ReferenceMesh {
-  std::vector<Point3> positions;
-  verify::TriangleComplex complex;
-};
-
 /// The random engine of every generator: std::mt19937_64, whose output is fixed by the C++
 /// standard. Distributions are our own (random.hpp), never std:: distributions.
 using Engine = std::mt19937_64;
@@ -108,10 +102,12 @@ class Surface {
   [[nodiscard]] virtual double reach_lower_bound() const = 0;
   [[nodiscard]] virtual bool reach_bound_is_proven() const = 0;
 
-  /// A triangulation of Σ with about `resolution` vertices along the longest parameter
-  /// direction (the exact count depends on the surface). \pre resolution ≥ 8.
+  /// A fine triangulation of Σ with about `resolution` vertices along the longest parameter
+  /// direction (the exact count depends on the surface): vertices on Σ, seams identified
+  /// exactly (no duplicated seam vertices), so that verify::topology(complex) has the
+  /// topology of truth(). \pre resolution ≥ 8.
   /// Complexity: O(resolution²) (O(resolution³) for implicit surfaces).
-  [[nodiscard]] virtual ReferenceMesh reference_mesh(std::size_t resolution) const = 0;
+  [[nodiscard]] virtual verify::TriangleMesh reference_mesh(std::size_t resolution) const = 0;
 
   /// One point drawn from the area measure of Σ (i.i.d. uniform by area, up to the
   /// documented approximation of implicit and mesh-defined surfaces).

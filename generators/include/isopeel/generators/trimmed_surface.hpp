@@ -49,7 +49,7 @@ class TrimmedSurface final : public Surface {
   /// The base's reference mesh clipped by each ball: triangles inside are dropped, triangles
   /// across the sphere are split at points of the boundary circle shared by both sides of
   /// each cut edge (so the cut has no duplicated vertices).
-  [[nodiscard]] ReferenceMesh reference_mesh(std::size_t resolution) const override;
+  [[nodiscard]] verify::TriangleMesh reference_mesh(std::size_t resolution) const override;
   /// Base points, rejected inside a hole: exactly area-uniform when the base's are.
   [[nodiscard]] SurfacePoint random_point(Engine& engine) const override;
   [[nodiscard]] std::array<Point3, 2> bounding_box() const override {

@@ -8,17 +8,9 @@
 #include <vector>
 
 #include <isopeel/verify/complex.hpp>
+#include <isopeel/verify/triangle_mesh.hpp>
 
 namespace isopeel::reference {
-
-/// A reconstructed surface: the triangles over indices into `positions`. Both CGAL wrappers
-/// (advancing_front.hpp, scale_space.hpp) interpolate: `positions` are the input points in
-/// input order and `complex.vertex_count == positions.size()`; input points that no triangle
-/// uses stay unreferenced (verify's topology() counts them apart).
-struct ReconstructedMesh {
-  std::vector<Point3> positions;
-  verify::TriangleComplex complex;
-};
 
 /// The parameters of CGAL::advancing_front_surface_reconstruction; the defaults are CGAL 5.5's.
 struct AdvancingFrontOptions {
@@ -33,12 +25,15 @@ struct AdvancingFrontOptions {
 
 /// Runs CGAL::advancing_front_surface_reconstruction on `points` (it builds its own Delaunay
 /// triangulation with EPICK) and returns the facets it selects, as indices into `points`.
+/// Like scale_space(), it interpolates: the mesh's positions are the input points in input
+/// order; input points that no triangle uses stay unreferenced (verify's topology() counts
+/// them apart).
 /// The output is a 2-complex that CGAL aims to make an orientable manifold with boundary; it
 /// is NOT checked here (that is verify's job), nor coherently oriented.
 /// \pre at least 4 points, all coordinates finite; otherwise InputError.
 /// Complexity: that of CGAL's algorithm, O(n log n) expected for the Delaunay triangulation
 /// plus the priority-queue driven front advance.
-[[nodiscard]] ReconstructedMesh advancing_front(const std::vector<Point3>& points,
-                                                const AdvancingFrontOptions& options = {});
+[[nodiscard]] verify::TriangleMesh advancing_front(const std::vector<Point3>& points,
+                                                   const AdvancingFrontOptions& options = {});
 
 }  // namespace isopeel::reference

@@ -34,7 +34,7 @@ struct ScaleSpaceOptions {
 /// \pre at least 4 points, all coordinates finite; otherwise InputError.
 /// Complexity: each smoothing iteration does a k-nearest-neighbour query and a 3×3
 /// eigen-decomposition per point (O(n log n) expected); meshing as in advancing_front().
-[[nodiscard]] ReconstructedMesh scale_space(const std::vector<Point3>& points,
-                                            const ScaleSpaceOptions& options = {});
+[[nodiscard]] verify::TriangleMesh scale_space(const std::vector<Point3>& points,
+                                               const ScaleSpaceOptions& options = {});
 
 }  // namespace isopeel::reference

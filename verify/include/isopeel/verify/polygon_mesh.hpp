@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <isopeel/verify/complex.hpp>
+#include <isopeel/verify/triangle_mesh.hpp>
 
 namespace isopeel::verify {
 
@@ -27,10 +28,8 @@ struct PolygonMesh {
   std::size_t merged_while_reading = 0;
 };
 
-/// A triangle complex with its vertex positions, and what the conversion did.
-struct TriangulatedMesh {
-  std::vector<Point3> positions;  ///< positions[i] is vertex i of `complex`
-  TriangleComplex complex;        ///< complex.vertex_count == positions.size()
+/// A triangle mesh (positions and complex), and what the conversion did.
+struct TriangulatedMesh : TriangleMesh {
   /// Vertex records whose coordinates exactly equal (==, so 0.0 == -0.0) those of an
   /// earlier record, plus PolygonMesh::merged_while_reading. Counted whether or not merged.
   std::size_t coincident_vertices = 0;
