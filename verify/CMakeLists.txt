@@ -3,6 +3,7 @@
 # isopeel::reference.
 isopeel_library(verify SOURCES
   src/classification.cpp
+  src/closure.cpp
   src/complex_analysis.cpp
   src/topology.cpp
   src/orientation.cpp
@@ -13,6 +14,7 @@ isopeel_library(verify SOURCES
   src/output_comparison.cpp
   src/surface_mesh.cpp
   src/coincident_vertices.cpp
+  src/point_grid.cpp
   src/polygon_mesh.cpp
   src/mesh_reader.cpp
   src/io/text_lines.cpp
@@ -35,8 +37,10 @@ target_link_libraries(isopeel_verify PUBLIC isopeel::core OpenMeshCore Boost::he
 if(ISOPEEL_BUILD_TESTS)
   isopeel_gtest(verify_tests LABELS verify SOURCES
     tests/classification_test.cpp
+    tests/closure_test.cpp
     tests/topology_test.cpp
     tests/orientation_test.cpp
+    tests/point_grid_test.cpp
     tests/expectation_test.cpp
     tests/homology_test.cpp
     tests/openmesh_interop_test.cpp

@@ -6,8 +6,9 @@
 #include <isopeel/core/errors.hpp>
 #include <isopeel/core/vector3.hpp>
 #include <isopeel/generators/implicit_surface.hpp>
-#include <isopeel/generators/nearest_neighbours.hpp>
 #include <isopeel/generators/random.hpp>
+#include <isopeel/generators/reach.hpp>
+#include <isopeel/verify/point_grid.hpp>
 
 #include "mesh_area.hpp"
 
@@ -27,7 +28,7 @@ ImplicitSurface::ImplicitSurface(ImplicitDefinition definition) : def_(std::move
                            sampling_mesh_.positions[t[2]]);
     cumulative_area_.push_back(total);
   }
-  vertex_grid_ = std::make_shared<const PointGrid>(sampling_mesh_.positions);
+  vertex_grid_ = std::make_shared<const verify::PointGrid>(sampling_mesh_.positions);
 }
 
 Point3 ImplicitSurface::gradient(const Point3& x) const {
@@ -110,7 +111,7 @@ class MarchingTetrahedra {
     }
   }
 
-  ReferenceMesh run() {
+  verify::TriangleMesh run() {
     constexpr int kPermutations[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
                                          {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
     for (std::size_t i = 0; i < n_[0]; ++i) {
@@ -195,13 +196,13 @@ class MarchingTetrahedra {
   const double h_;
   const std::array<std::size_t, 3> n_;
   std::vector<double> f_;  ///< F at the grid nodes
-  ReferenceMesh mesh_;
+  verify::TriangleMesh mesh_;
   std::unordered_map<std::uint64_t, verify::VertexId> edge_vertex_;
 };
 
 }  // namespace
 
-ReferenceMesh ImplicitSurface::reference_mesh(std::size_t resolution) const {
+verify::TriangleMesh ImplicitSurface::reference_mesh(std::size_t resolution) const {
   if (resolution < 8) {
     throw InputError(def_.name + ": reference mesh resolution must be at least 8, got " +
                      std::to_string(resolution));

@@ -3,75 +3,36 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <numeric>
 #include <stdexcept>
-#include <unordered_map>
 
 #include <isopeel/core/hash.hpp>
 #include <isopeel/core/vector3.hpp>
 #include <isopeel/reference/canonical_sequence.hpp>
 #include <isopeel/reference/dihedral_angle.hpp>
 #include <isopeel/reference/sequence_io.hpp>
+#include <isopeel/verify/point_grid.hpp>
+#include <isopeel/verify/tetrahedron.hpp>
 
 namespace isopeel::reference {
 namespace {
 
 using namespace vector3;
 
-// Points bucketed in a uniform grid of cell `h`: the points within h of q are in the 27
-// cells around q's cell.
-class PointGrid {
- public:
-  PointGrid(const std::vector<Point3>& points, double h) : points_(points), h_(h) {
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      cells_[key(cell_of(points[i]))].push_back(static_cast<VertexId>(i));
-    }
-  }
-
-  template <typename F>
-  void for_each_near(const Point3& q, F&& f) const {
-    const auto c = cell_of(q);
-    for (std::int64_t dx = -1; dx <= 1; ++dx) {
-      for (std::int64_t dy = -1; dy <= 1; ++dy) {
-        for (std::int64_t dz = -1; dz <= 1; ++dz) {
-          const auto it = cells_.find(key({c[0] + dx, c[1] + dy, c[2] + dz}));
-          if (it == cells_.end()) continue;
-          for (const VertexId v : it->second) f(points_[v]);
-        }
-      }
-    }
-  }
-
- private:
-  std::array<std::int64_t, 3> cell_of(const Point3& p) const {
-    return {static_cast<std::int64_t>(std::floor(p[0] / h_)),
-            static_cast<std::int64_t>(std::floor(p[1] / h_)),
-            static_cast<std::int64_t>(std::floor(p[2] / h_))};
-  }
-  static std::uint64_t key(const std::array<std::int64_t, 3>& c) {
-    // 21 bits per axis (wrapping): collisions only merge buckets, which is harmless.
-    const auto m = [](std::int64_t x) { return static_cast<std::uint64_t>(x) & 0x1fffffU; };
-    return (m(c[0]) << 42U) | (m(c[1]) << 21U) | m(c[2]);
-  }
-
-  const std::vector<Point3>& points_;
-  double h_;
-  std::unordered_map<std::uint64_t, std::vector<VertexId>> cells_;
-};
-
 // The end of the connected component containing s of the union of the intervals that the
 // balls B(p, r) cut on the line o + s·u (u unit). Each round takes, among the balls that
 // contain the current end, the one reaching farthest; a finite union of closed intervals
-// makes this stop at the component's supremum.
-double covered_ray_end(const PointGrid& grid, const Point3& o, const Point3& u, double s,
+// makes this stop at the component's supremum. `grid` holds the positions; any query radius
+// above √r2 finds every candidate, and the test below keeps exactly those within √r2.
+double covered_ray_end(const verify::PointGrid& grid, const Point3& o, const Point3& u, double s,
                        double r) {
   const double r2 = r * r * (1.0 + 1e-12);  // a ball whose end is the current end is kept
   double end = s;
   for (int round = 0; round < 100000; ++round) {
     const Point3 q = o + end * u;
     double best = end;
-    grid.for_each_near(q, [&](const Point3& p) {
+    grid.for_each_within(q, 2.0 * r, [&](std::size_t index) {
+      const Point3& p = grid.point(index);
       const Point3 w = p - o;
       const double sp = dot(w, u);
       const double d2 = dot(w, w) - sp * sp;
@@ -102,9 +63,8 @@ Point3 circumcenter(const Point3& a, const Point3& b, const Point3& c, const Poi
   return a + (1.0 / denominator) * n;
 }
 
-CanonicalSequence canonical_sequence(const SimplicialComplex3& k,
-                                     const std::vector<Point3>& positions, double alpha,
-                                     const ClosestPointFunction& closest_point,
+CanonicalSequence canonical_sequence(const PeelableComplex& k, const std::vector<Point3>& positions,
+                                     double alpha, const ClosestPointFunction& closest_point,
                                      const CanonicalOptions& options) {
   if (positions.size() < k.vertex_count()) {
     throw std::invalid_argument("canonical_sequence: fewer positions than vertex ids");
@@ -113,7 +73,8 @@ CanonicalSequence canonical_sequence(const SimplicialComplex3& k,
     throw std::invalid_argument("canonical_sequence: alpha must be finite and > 0");
   }
   const double r = alpha * options.ball_radius_factor;
-  const PointGrid grid(positions, r);
+  verify::PointGrid grid(r);
+  for (const Point3& p : positions) grid.insert(p);
 
   CanonicalSequence result;
   for (SimplexId id = 0; id < k.tetrahedra().size(); ++id) {
@@ -179,7 +140,7 @@ CanonicalSequence canonical_sequence(const SimplicialComplex3& k,
   result.sequence.order = "canonical";
   result.sequence.steps.reserve(result.tets.size());
   for (const auto& ct : result.tets) {
-    const EdgeKey other = opposite_edge(ct.tet, ct.edge);
+    const Edge other = verify::opposite_edge(ct.tet, ct.edge);
     result.sequence.steps.push_back({ct.tet, ct.edge,
                                      dihedral_angle(positions[ct.edge[0]], positions[ct.edge[1]],
                                                     positions[other[0]], positions[other[1]])});

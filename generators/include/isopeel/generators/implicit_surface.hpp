@@ -13,9 +13,11 @@
 
 #include <isopeel/generators/surface.hpp>
 
-namespace isopeel::generators {
-
+namespace isopeel::verify {
 class PointGrid;
+}  // namespace isopeel::verify
+
+namespace isopeel::generators {
 
 struct ImplicitDefinition {
   std::string name;
@@ -37,7 +39,7 @@ class ImplicitSurface final : public CachedSurface {
   /// < 1e-13, at most 60 times.
   [[nodiscard]] ClosestPoint closest_point(const Point3& query) const override;
   /// Marching tetrahedra with `resolution` cubes along the longest side of the box.
-  [[nodiscard]] ReferenceMesh reference_mesh(std::size_t resolution) const override;
+  [[nodiscard]] verify::TriangleMesh reference_mesh(std::size_t resolution) const override;
   /// A point of the sampling mesh drawn by area, then projected onto Σ: area-uniform up to
   /// the O(h²) distortion of that projection (h the sampling-mesh spacing).
   [[nodiscard]] SurfacePoint random_point(Engine& engine) const override;
@@ -55,9 +57,9 @@ class ImplicitSurface final : public CachedSurface {
 
  private:
   ImplicitDefinition def_;
-  ReferenceMesh sampling_mesh_;
+  verify::TriangleMesh sampling_mesh_;
   std::vector<double> cumulative_area_;
-  std::shared_ptr<const PointGrid> vertex_grid_;
+  std::shared_ptr<const verify::PointGrid> vertex_grid_;
 };
 
 }  // namespace isopeel::generators
