@@ -16,6 +16,7 @@
 #include <isopeel/reference/alpha_complex.hpp>
 #include <isopeel/reference/peel.hpp>
 #include <isopeel/reference/sequence_io.hpp>
+#include <isopeel/verify/alpha_rule.hpp>
 #include <isopeel/verify/errors.hpp>
 #include <isopeel/verify/expectation.hpp>
 #include <isopeel/verify/file_extension.hpp>
@@ -36,7 +37,7 @@ struct PeelArguments {
   std::optional<double> alpha;         // set from alpha_value when --alpha was given
   std::optional<double> alpha_factor;  // likewise
   double alpha_value = 0.0;
-  double alpha_factor_value = 6.0;
+  double alpha_factor_value = verify::kDefaultAlphaFactor;
   std::string order = "top-down";
   std::string sequence;
   std::string expect;       // inline JSON

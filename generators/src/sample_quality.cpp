@@ -5,6 +5,7 @@
 #include <isopeel/generators/nearest_neighbours.hpp>
 #include <isopeel/generators/reach.hpp>
 #include <isopeel/generators/sample_quality.hpp>
+#include <isopeel/verify/alpha_rule.hpp>
 #include <isopeel/verify/errors.hpp>
 
 #include "vec3.hpp"
@@ -44,7 +45,7 @@ SampleQuality measure_sample(const Surface& surface, const std::vector<Point3>& 
     q.rho_estimate = estimate_reach(surface);
     q.epsilon_estimate = q.coverage_radius / *q.rho_estimate;
   }
-  q.alpha = options.alpha.value_or(6.0 * q.max_nearest_neighbour);
+  q.alpha = options.alpha.value_or(verify::kDefaultAlphaFactor * q.max_nearest_neighbour);
   q.six_epsilon_rho = 6.0 * q.coverage_radius;
   q.window_upper = std::min(12.0 * q.coverage_radius, q.rho / 2.0);
   q.in_window = q.six_epsilon_rho < q.alpha && q.alpha <= q.window_upper;

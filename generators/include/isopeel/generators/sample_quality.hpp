@@ -26,7 +26,8 @@ struct QualityOptions {
   std::uint64_t evaluation_seed = 0x5eed;
   /// Also estimate ρ numerically (estimate_reach) and report ε with it.
   bool estimate_reach = false;
-  /// α to judge; default 6 × the largest nearest-neighbour distance (PEEL's default).
+  /// α to judge; default PEEL's: verify::kDefaultAlphaFactor (6) × the largest
+  /// nearest-neighbour distance.
   std::optional<double> alpha = std::nullopt;
 };
 

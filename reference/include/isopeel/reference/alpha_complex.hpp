@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <isopeel/reference/simplicial_complex.hpp>
+#include <isopeel/verify/alpha_rule.hpp>
 #include <isopeel/verify/complex.hpp>
 
 namespace isopeel::reference {
@@ -19,8 +20,8 @@ struct AlphaComplexOptions {
   /// α, the radius of the balls (NOT squared). Default: alpha_factor × the largest
   /// nearest-neighbour distance of P (§5).
   std::optional<double> alpha;
-  /// Used when `alpha` is not set. §5 uses 6.
-  double alpha_factor = 6.0;
+  /// Used when `alpha` is not set. §5 uses 6 (verify/alpha_rule.hpp).
+  double alpha_factor = verify::kDefaultAlphaFactor;
   /// Build the Delaunay triangulation with TBB (CGAL::Parallel_tag). Same complex (the
   /// Delaunay triangulation of P is unique under CGAL's symbolic perturbation).
   bool parallel = false;
