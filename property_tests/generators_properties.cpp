@@ -11,12 +11,10 @@
 namespace isopeel::generators {
 namespace {
 
-void assert_matches(const verify::TopologyReport& report, const SurfaceTruth& truth) {
-  RC_ASSERT(report.components == truth.components);
-  RC_ASSERT(report.euler_characteristic == truth.euler_characteristic);
-  RC_ASSERT(report.boundary_loops == truth.boundary_loops);
-  RC_ASSERT(report.orientable == truth.orientable);
-  RC_ASSERT(report.manifold);
+void assert_matches(const verify::TopologyReport& report, const verify::SurfaceTruth& truth) {
+  const auto mismatches = verify::compare_to_truth(report, truth);
+  RC_LOG() << verify::to_string(mismatches) << '\n';
+  RC_ASSERT(mismatches.empty());
   RC_ASSERT(report.genus == truth.genus);
   RC_ASSERT(report.crosscaps == truth.crosscaps);
   RC_ASSERT(report.classification == truth.classification);

@@ -20,6 +20,7 @@
 #include <isopeel/reference/peel.hpp>
 #include <isopeel/reference/peel_sequence.hpp>
 #include <isopeel/verify/complex.hpp>
+#include <isopeel/verify/surface_truth.hpp>
 
 namespace isopeel::property_tests {
 
@@ -63,7 +64,7 @@ rc::Gen<DenseRecipe> dense_recipe(bool with_boundary, bool closed);
 struct MeasuredSample {
   std::vector<Point3> points;
   generators::SampleQuality quality;
-  generators::SurfaceTruth truth;
+  verify::SurfaceTruth truth;
 };
 MeasuredSample measure(const DenseRecipe& recipe);
 

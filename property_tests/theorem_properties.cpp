@@ -13,6 +13,7 @@
 #include <isopeel/generators/sampler.hpp>
 #include <isopeel/reference/alpha_complex.hpp>
 #include <isopeel/reference/peel.hpp>
+#include <isopeel/verify/surface_truth.hpp>
 #include <isopeel/verify/topology.hpp>
 
 #include "peel_support.hpp"
@@ -35,13 +36,16 @@ Reconstruction reconstruct(const std::vector<Point3>& points, reference::PeelOrd
   return {std::move(result), std::move(topology)};
 }
 
-void assert_matches_truth(const Reconstruction& r, const generators::SurfaceTruth& truth) {
+/// No stuck tetrahedron, and the output has Σ's invariants (verify::compare_to_truth).
+bool is_right(const Reconstruction& r, const verify::SurfaceTruth& truth) {
+  return r.peel.stuck.empty() && verify::compare_to_truth(r.topology, truth).empty();
+}
+
+void assert_matches_truth(const Reconstruction& r, const verify::SurfaceTruth& truth) {
   RC_ASSERT(r.peel.stuck.empty());
-  RC_ASSERT(r.topology.manifold);
-  RC_ASSERT(r.topology.components == truth.components);
-  RC_ASSERT(r.topology.euler_characteristic == truth.euler_characteristic);
-  RC_ASSERT(r.topology.boundary_loops == truth.boundary_loops);
-  RC_ASSERT(r.topology.orientable == truth.orientable);
+  const auto mismatches = verify::compare_to_truth(r.topology, truth);
+  RC_LOG() << verify::to_string(mismatches) << '\n';
+  RC_ASSERT(mismatches.empty());
 }
 
 // Theorem 1 (closed Σ, 6ερ ≤ α ≤ 6ερ + O(ερ)): PEEL's output is a manifold isotopic to Σ —
@@ -84,11 +88,7 @@ RC_GTEST_PROP(Theorem3, OutsideWindowIsDiagnosedAndOutcomeRecorded, (bool too_la
   const auto q = generators::measure_sample(*surface, points, options);
   RC_ASSERT(!q.in_window);
   const auto r = reconstruct(points, reference::PeelOrder::TopDown, q.alpha);
-  const auto truth = surface->truth();
-  const bool correct = r.peel.stuck.empty() && r.topology.manifold &&
-                       r.topology.euler_characteristic == truth.euler_characteristic &&
-                       r.topology.boundary_loops == truth.boundary_loops &&
-                       r.topology.orientable == truth.orientable;
+  const bool correct = is_right(r, surface->truth());
   RC_CLASSIFY(too_large, "alpha above rho/2");
   RC_CLASSIFY(correct, "topology right anyway");
   RC_CLASSIFY(!r.peel.stuck.empty(), "stuck");
@@ -110,13 +110,7 @@ TEST(CounterExamples, PeelingWithoutTopDownPreferenceCanBreakTheManifold) {
     const auto points = generators::sample(*surface, sampler).points;
     const auto top_down = reconstruct(points, reference::PeelOrder::TopDown);
     const auto any = reconstruct(points, reference::PeelOrder::Any);
-    const bool top_down_right =
-        top_down.peel.stuck.empty() && top_down.topology.manifold &&
-        top_down.topology.euler_characteristic == truth.euler_characteristic;
-    const bool any_wrong = !any.topology.manifold || !any.peel.stuck.empty() ||
-                           any.topology.euler_characteristic != truth.euler_characteristic ||
-                           any.topology.boundary_loops != truth.boundary_loops;
-    if (top_down_right && any_wrong) ++found;
+    if (is_right(top_down, truth) && !is_right(any, truth)) ++found;
   }
   EXPECT_GT(found, 0) << "no Möbius sample where the 'any' order fails and top-down does not";
 }

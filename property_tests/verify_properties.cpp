@@ -177,7 +177,7 @@ RC_GTEST_PROP(VerifyProperties, BoundaryConnectedSumAddsAsClassificationSays, ()
   RC_ASSERT(r.boundary_loops == a.truth.boundary_loops + b.truth.boundary_loops - 1);
   const bool orientable = a.truth.orientable && b.truth.orientable;
   RC_ASSERT(r.orientable == orientable);
-  const auto crosscaps_of = [](const generators::SurfaceTruth& t) {
+  const auto crosscaps_of = [](const verify::SurfaceTruth& t) {
     return t.orientable ? 2 * t.genus.value_or(0) : t.crosscaps.value_or(0);
   };
   if (orientable) {

@@ -8,6 +8,7 @@ isopeel_library(verify SOURCES
   src/topology.cpp
   src/orientation.cpp
   src/expectation.cpp
+  src/surface_truth.cpp
   src/file_extension.cpp
   src/homology.cpp
   src/openmesh_interop.cpp
@@ -34,6 +35,7 @@ if(ISOPEEL_BUILD_TESTS)
     tests/topology_test.cpp
     tests/orientation_test.cpp
     tests/expectation_test.cpp
+    tests/surface_truth_test.cpp
     tests/homology_test.cpp
     tests/openmesh_interop_test.cpp
     tests/invariance_test.cpp

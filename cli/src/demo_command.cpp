@@ -22,6 +22,7 @@
 #include <isopeel/verify/mesh_writer.hpp>
 #include <isopeel/verify/orientation.hpp>
 #include <isopeel/verify/point_io.hpp>
+#include <isopeel/verify/surface_truth.hpp>
 #include <isopeel/verify/topology.hpp>
 
 #include "commands.hpp"
@@ -36,17 +37,6 @@ struct DemoCase {
   std::string spec;   ///< generators catalogue spec
   std::size_t points;
 };
-
-/// The keys of a surface's truth that PEEL's output must match (Theorem 3: isotopic to Σ).
-nlohmann::json expected_topology(const generators::SurfaceTruth& truth) {
-  const nlohmann::json all = generators::to_json(truth);
-  nlohmann::json keys;
-  for (const char* key : {"components", "euler_characteristic", "boundary_loops", "orientable",
-                          "manifold", "genus", "crosscaps"}) {
-    if (all.contains(key)) keys[key] = all[key];
-  }
-  return keys;
-}
 
 std::string format_double(double x) {
   std::ostringstream out;
@@ -89,8 +79,7 @@ void add_demo_command(CLI::App& app, CommandContext& context) {
       // The report of the orientation pass is topology(result.surface), from the same pass.
       const auto oriented = verify::orient_consistently(result.surface);
       const verify::TopologyReport& report = oriented.report;
-      const auto mismatches = verify::compare_to_expectation(verify::to_json(report),
-                                                             expected_topology(surface->truth()));
+      const auto mismatches = verify::compare_to_truth(report, surface->truth());
       const bool match = mismatches.empty() && result.stuck.empty();
       all_match = all_match && match;
 
@@ -105,10 +94,7 @@ void add_demo_command(CLI::App& app, CommandContext& context) {
                 << std::setw(5) << report.euler_characteristic << std::setw(10)
                 << report.boundary_loops << std::setw(11) << (report.orientable ? "yes" : "no")
                 << (match ? "match" : "MISMATCH") << '\n';
-      for (const auto& m : mismatches) {
-        std::cout << "    " << m.key << ": expected " << m.expected.dump() << ", found "
-                  << m.found.dump() << '\n';
-      }
+      for (const auto& m : mismatches) std::cout << "    " << verify::to_string(m) << '\n';
     }
     std::cout << "\nin window: whether the sample meets Theorem 3's hypothesis as measured "
                  "(6*eps*rho < alpha <= min(12*eps*rho, rho/2), see isopeel conditions);\n"

@@ -17,6 +17,7 @@
 #include <isopeel/verify/errors.hpp>
 #include <isopeel/verify/mesh_writer.hpp>
 #include <isopeel/verify/point_io.hpp>
+#include <isopeel/verify/surface_truth.hpp>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
@@ -81,7 +82,7 @@ void run(const SampleArguments& a, CommandContext& context) {
   if (a.surface.empty()) throw InputError("sample: give a SURFACE (see isopeel sample --list)");
   const auto surface = generators::make_surface(a.surface);
   if (a.truth) {
-    std::cout << generators::to_json(surface->truth()).dump(2) << '\n';
+    std::cout << verify::to_json(surface->truth()).dump(2) << '\n';
     context.exit_status = kExitOk;
     return;
   }

@@ -4,9 +4,9 @@
 
 namespace isopeel::generators {
 
-SurfaceTruth connected_surface_truth(bool orientable, long genus_or_crosscaps,
-                                     long boundary_loops) {
-  SurfaceTruth truth;
+verify::SurfaceTruth connected_surface_truth(bool orientable, long genus_or_crosscaps,
+                                             long boundary_loops) {
+  verify::SurfaceTruth truth;
   truth.components = 1;
   truth.boundary_loops = boundary_loops;
   truth.orientable = orientable;
@@ -19,21 +19,6 @@ SurfaceTruth connected_surface_truth(bool orientable, long genus_or_crosscaps,
   }
   truth.classification = verify::surface_name(orientable, genus_or_crosscaps, boundary_loops);
   return truth;
-}
-
-nlohmann::json to_json(const SurfaceTruth& truth) {
-  nlohmann::json j;
-  j["components"] = truth.components;
-  j["euler_characteristic"] = truth.euler_characteristic;
-  j["boundary_loops"] = truth.boundary_loops;
-  j["orientable"] = truth.orientable;
-  j["manifold"] = true;
-  if (truth.genus) j["genus"] = *truth.genus;
-  if (truth.crosscaps) j["crosscaps"] = *truth.crosscaps;
-  j["classification"] = truth.classification;
-  if (truth.boundary_linking_number) j["boundary_linking_number"] = *truth.boundary_linking_number;
-  if (truth.boundary_knot) j["boundary_knot"] = *truth.boundary_knot;
-  return j;
 }
 
 }  // namespace isopeel::generators

@@ -31,18 +31,14 @@ class CatalogTruth : public ::testing::TestWithParam<Expected> {};
 TEST_P(CatalogTruth, ReferenceMeshVerifiesToTruth) {
   const Expected& e = GetParam();
   const auto surface = make_surface(e.spec);
-  const SurfaceTruth truth = surface->truth();
+  const verify::SurfaceTruth truth = surface->truth();
   EXPECT_EQ(truth.euler_characteristic, e.chi);
   EXPECT_EQ(truth.boundary_loops, e.boundary_loops);
   EXPECT_EQ(truth.orientable, e.orientable);
 
   const auto mesh = surface->reference_mesh(e.resolution);
   const auto report = verify::topology(mesh.complex);
-  EXPECT_EQ(report.components, truth.components) << e.spec;
-  EXPECT_EQ(report.euler_characteristic, truth.euler_characteristic) << e.spec;
-  EXPECT_EQ(report.boundary_loops, truth.boundary_loops) << e.spec;
-  EXPECT_EQ(report.orientable, truth.orientable) << e.spec;
-  EXPECT_TRUE(report.manifold) << e.spec;
+  EXPECT_EQ(verify::to_string(verify::compare_to_truth(report, truth)), "") << e.spec;
   EXPECT_EQ(report.genus, truth.genus) << e.spec;
   EXPECT_EQ(report.crosscaps, truth.crosscaps) << e.spec;
   EXPECT_EQ(report.classification, truth.classification) << e.spec;
@@ -107,7 +103,7 @@ TEST(Catalog, BadParametersAreInputErrors) {
 
 // Issue 4's surface: 2 crosscaps (k = 2 − χ − b = 2 − (−1) − 1), verify's name for it.
 TEST(Catalog, KleinMinusDiskTruth) {
-  const SurfaceTruth truth = make_surface("klein-minus-disk")->truth();
+  const verify::SurfaceTruth truth = make_surface("klein-minus-disk")->truth();
   EXPECT_FALSE(truth.orientable);
   EXPECT_EQ(truth.crosscaps, 2);
   EXPECT_EQ(truth.genus, std::nullopt);

@@ -23,6 +23,7 @@
 #include <isopeel/reference/alpha_complex.hpp>
 #include <isopeel/reference/peel.hpp>
 #include <isopeel/reference/surface_mesh.hpp>
+#include <isopeel/verify/surface_truth.hpp>
 #include <isopeel/verify/topology.hpp>
 
 namespace isopeel::reference {
@@ -50,16 +51,13 @@ Reconstruction reconstruct(const generators::Surface& surface, std::size_t n, st
 }
 
 void expect_truth(const generators::Surface& surface, const PeelResult& r) {
-  const generators::SurfaceTruth truth = surface.truth();
+  const verify::SurfaceTruth truth = surface.truth();
   const verify::TopologyReport t = verify::topology(r.surface);
   EXPECT_TRUE(r.stuck.empty()) << r.stuck.size() << " stuck";
   EXPECT_EQ(r.other_peels, 0u);
-  EXPECT_TRUE(t.manifold) << t.non_manifold_edges << " non-manifold edges, "
-                          << t.non_manifold_vertices << " non-manifold vertices";
-  EXPECT_EQ(t.components, truth.components);
-  EXPECT_EQ(t.euler_characteristic, truth.euler_characteristic);
-  EXPECT_EQ(t.boundary_loops, truth.boundary_loops);
-  EXPECT_EQ(t.orientable, truth.orientable);
+  EXPECT_EQ(verify::to_string(verify::compare_to_truth(t, truth)), "")
+      << t.non_manifold_edges << " non-manifold edges, " << t.non_manifold_vertices
+      << " non-manifold vertices";
   EXPECT_TRUE(r.leftover_edges.empty());
   EXPECT_TRUE(r.leftover_vertices.empty());
   // χ is kept by every peel (§2.2); C_α(P) is homotopy equivalent to Σ (§2.1), so both

@@ -144,6 +144,15 @@ std::string to_string(const Mismatch& mismatch) {
          mismatch.found.dump();
 }
 
+std::string to_string(const std::vector<Mismatch>& mismatches) {
+  std::string line;
+  for (const Mismatch& m : mismatches) {
+    if (!line.empty()) line += "; ";
+    line += to_string(m);
+  }
+  return line;
+}
+
 std::optional<nlohmann::json> read_expectation(const std::string& inline_json,
                                                const std::string& path) {
   if (!inline_json.empty()) return parse_expectation(inline_json, "--expect");

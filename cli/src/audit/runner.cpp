@@ -36,7 +36,7 @@ CaseResult run_task(const AuditCase& audit_case, const Reconstructor& reconstruc
   result.audit_case = audit_case;
   result.reconstructor = reconstructor.name();
   result.points = sample.points.size();
-  result.expected = sample.truth;
+  result.expected = summary_of(sample.truth);
 
   RunOutput output;
   try {
@@ -52,10 +52,10 @@ CaseResult run_task(const AuditCase& audit_case, const Reconstructor& reconstruc
   if (!output.complex) return result;
 
   try {
-    const auto report = verify::to_json(verify::topology(*output.complex));
+    const verify::TopologyReport report = verify::topology(*output.complex);
     result.triangles = output.complex->triangles.size();
     result.found = summary_of(report);
-    result.classification = report.value("classification", std::string());
+    result.classification = report.classification;
     const auto verdict = judge(report, sample.truth);
     result.failure = verdict.failure;
     result.detail = verdict.detail;

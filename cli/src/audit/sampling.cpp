@@ -6,8 +6,6 @@
 #include <isopeel/generators/sampler.hpp>
 #include <isopeel/verify/errors.hpp>
 
-#include "verdict.hpp"
-
 namespace isopeel::cli::audit {
 
 namespace {
@@ -52,7 +50,7 @@ PreparedSample prepare_sample(const AuditCase& audit_case) {
   options.seed = audit_case.seed;
   PreparedSample prepared;
   prepared.points = generators::sample(*surface, options).points;
-  prepared.truth = summary_of(generators::to_json(surface->truth()));
+  prepared.truth = surface->truth();
   return prepared;
 }
 

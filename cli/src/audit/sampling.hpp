@@ -5,16 +5,16 @@
 #include <vector>
 
 #include <isopeel/verify/complex.hpp>
+#include <isopeel/verify/surface_truth.hpp>
 
 #include "audit_case.hpp"
-#include "case_result.hpp"
 
 namespace isopeel::cli::audit {
 
 /// The points given to every reconstructor of a case, and what they must reconstruct.
 struct PreparedSample {
   std::vector<Point3> points;
-  TopologySummary truth;  ///< from generators' to_json(Surface::truth()), verify's keys
+  verify::SurfaceTruth truth;  ///< generators' Surface::truth()
 };
 
 /// Checks, before any work, that the recipe's surface spec and sampler name are valid

@@ -4,17 +4,18 @@
 
 #include <string>
 
-#include <nlohmann/json.hpp>
+#include <isopeel/verify/surface_truth.hpp>
+#include <isopeel/verify/topology.hpp>
 
 #include "case_result.hpp"
 
 namespace isopeel::cli::audit {
 
-/// The five compared invariants read from a JSON object with verify's keys (verify's
-/// `to_json(TopologyReport)` or generators' `to_json(SurfaceTruth)`, which share them):
-/// "euler_characteristic", "boundary_loops", "orientable", "manifold", "components".
-/// \throws InputError when a key is missing or has the wrong type.
-[[nodiscard]] TopologySummary summary_of(const nlohmann::json& report);
+/// The five compared invariants of a reconstruction's topology report, as stored in a row.
+[[nodiscard]] TopologySummary summary_of(const verify::TopologyReport& report);
+
+/// The five compared invariants of a surface's truth (manifold: true, as for every surface).
+[[nodiscard]] TopologySummary summary_of(const verify::SurfaceTruth& truth);
 
 /// The verdict on a mesh that was produced and read.
 struct Verdict {
@@ -22,11 +23,12 @@ struct Verdict {
   std::string detail;               ///< "" on a match; else the differing keys, expected vs found
 };
 
-/// A match is the exact equality of all five invariants (χ, boundary loops, orientable,
-/// manifold, components). A found manifold=false is Failure::NonManifold whatever the counts;
-/// any other difference is Failure::WrongTopology. `detail` lists every differing key as
-/// "key: expected E, found F" joined with "; ", in the order above (non-manifold adds the
-/// counts of non-manifold edges and vertices when `found_report` has them).
-[[nodiscard]] Verdict judge(const nlohmann::json& found_report, const TopologySummary& expected);
+/// A match is verify::compare_to_truth finding no difference in the five invariants (χ,
+/// boundary loops, orientable, manifold, components). A found manifold=false is
+/// Failure::NonManifold whatever the counts; any other difference is Failure::WrongTopology.
+/// `detail` lists every differing key as "key: expected E, found F" joined with "; ", in the
+/// order above, and for a non-manifold mesh the counts of its non-manifold edges and vertices.
+[[nodiscard]] Verdict judge(const verify::TopologyReport& found,
+                            const verify::SurfaceTruth& expected);
 
 }  // namespace isopeel::cli::audit

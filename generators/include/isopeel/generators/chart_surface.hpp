@@ -46,7 +46,7 @@ struct ChartMesh {
 /// Everything that defines a chart surface.
 struct ChartDefinition {
   std::string name;  ///< canonical spec (Surface::name())
-  SurfaceTruth truth;
+  verify::SurfaceTruth truth;
   ChartDomain domain;
   /// The exact parametrisation; must be C² and respect the identifications of `domain`.
   std::function<Point3(double u, double v)> evaluate;
@@ -61,7 +61,7 @@ class ChartSurface final : public Surface {
   explicit ChartSurface(ChartDefinition definition);
 
   [[nodiscard]] std::string name() const override { return def_.name; }
-  [[nodiscard]] SurfaceTruth truth() const override { return def_.truth; }
+  [[nodiscard]] verify::SurfaceTruth truth() const override { return def_.truth; }
   [[nodiscard]] ClosestPoint closest_point(const Point3& query) const override;
   /// Composite 4-point Gauss-Legendre quadrature of |S_u × S_v| on 64×64 cells (derivatives
   /// by central differences): relative error ≲ 1e-9 on the catalogue charts.

@@ -28,7 +28,7 @@ struct ParameterEllipse {
 
 struct HoledChartDefinition {
   std::string name;
-  SurfaceTruth truth;
+  verify::SurfaceTruth truth;
   std::shared_ptr<const ChartSurface> chart;
   /// \pre the ellipse, grown by its own semi-axes on each side (the refined band of the
   /// reference mesh), lies inside the open parameter rectangle.
@@ -43,7 +43,7 @@ class HoledChartSurface final : public Surface {
   explicit HoledChartSurface(HoledChartDefinition definition);
 
   [[nodiscard]] std::string name() const override { return def_.name; }
-  [[nodiscard]] SurfaceTruth truth() const override { return def_.truth; }
+  [[nodiscard]] verify::SurfaceTruth truth() const override { return def_.truth; }
   /// Descent on the chart from the nearest guess outside the hole; when it ends inside the
   /// hole, the nearest rim point (256 rim samples, then Newton on the rim angle) with
   /// on_boundary set.

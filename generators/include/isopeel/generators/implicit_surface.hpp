@@ -20,7 +20,7 @@ class PointGrid;
 
 struct ImplicitDefinition {
   std::string name;
-  SurfaceTruth truth;
+  verify::SurfaceTruth truth;
   std::function<double(const Point3&)> function;  ///< F, C² near Σ
   std::array<Point3, 2> box;                      ///< contains Σ strictly inside
   std::size_t sampling_resolution = 72;           ///< grid of the sampling mesh
@@ -32,7 +32,7 @@ class ImplicitSurface final : public Surface {
   explicit ImplicitSurface(ImplicitDefinition definition);
 
   [[nodiscard]] std::string name() const override { return def_.name; }
-  [[nodiscard]] SurfaceTruth truth() const override { return def_.truth; }
+  [[nodiscard]] verify::SurfaceTruth truth() const override { return def_.truth; }
   /// From the nearest sampling-mesh vertex: y ← P(y + T_y(q − y)) with T_y the projection on
   /// the tangent plane and P three Newton steps onto F = 0, until the step is < 1e-13.
   [[nodiscard]] ClosestPoint closest_point(const Point3& query) const override;

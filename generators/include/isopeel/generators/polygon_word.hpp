@@ -25,7 +25,7 @@ struct WordLetter {
 struct PolygonWordSurface {
   std::string word;  ///< e.g. "a b a' b' d e d'" (' = inverse)
   verify::TriangleComplex complex;
-  SurfaceTruth truth;
+  verify::SurfaceTruth truth;
 };
 
 /// Triangulates the polygon `word` with `subdivisions` segments per side (≥ 3, so that the

@@ -8,50 +8,20 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
-#include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include <isopeel/verify/complex.hpp>
+#include <isopeel/verify/surface_truth.hpp>
 
 namespace isopeel::generators {
-
-/// The topology of Σ, known by construction (each value is derived by hand in
-/// docs/surfaces.md), in the vocabulary of verify's TopologyReport.
-struct SurfaceTruth {
-  long components = 1;
-  long euler_characteristic = 2;
-  long boundary_loops = 0;
-  bool orientable = true;
-  std::optional<long> genus;      ///< orientable only: g = (2 − χ − b)/2
-  std::optional<long> crosscaps;  ///< non-orientable only: k = 2 − χ − b
-  /// verify::surface_name(orientable, g or k, b), e.g. "Möbius band".
-  std::string classification;
-  /// Bands with an even number k of half-twists: linking number k/2 of the two boundary
-  /// loops, both oriented along the core (direction of increasing angle).
-  std::optional<long> boundary_linking_number;
-  /// Bands with an odd number k of half-twists: the knot type of the single boundary loop,
-  /// "unknot" (k = ±1), "trefoil" (k = ±3), else "torus knot T(2,k)".
-  std::optional<std::string> boundary_knot;
-
-  friend bool operator==(const SurfaceTruth&, const SurfaceTruth&) = default;
-};
 
 /// Builds the truth of a connected surface from orientability, g or k, and b; χ follows from
 /// the classification (χ = 2 − 2g − b orientable, 2 − k − b non-orientable) and the name
 /// from verify::surface_name. \pre genus_or_crosscaps ≥ 0 (≥ 1 if non-orientable), b ≥ 0.
-[[nodiscard]] SurfaceTruth connected_surface_truth(bool orientable, long genus_or_crosscaps,
-                                                   long boundary_loops);
-
-/// The truth as JSON with the keys `isopeel verify --json` prints for the whole complex:
-/// "components", "euler_characteristic", "boundary_loops", "orientable", "manifold" (always
-/// true: every catalogue surface is a 2-manifold), "genus" and "crosscaps" (each only when
-/// defined, as verify does), "classification"; plus "boundary_linking_number" /
-/// "boundary_knot" when defined.
-[[nodiscard]] nlohmann::json to_json(const SurfaceTruth& truth);
+[[nodiscard]] verify::SurfaceTruth connected_surface_truth(bool orientable, long genus_or_crosscaps,
+                                                           long boundary_loops);
 
 /// A point of Σ with its unit normal (on a non-orientable surface the sign is local).
 struct SurfacePoint {
@@ -89,7 +59,7 @@ class Surface {
   [[nodiscard]] virtual std::string name() const = 0;
 
   /// The exact topology, by construction.
-  [[nodiscard]] virtual SurfaceTruth truth() const = 0;
+  [[nodiscard]] virtual verify::SurfaceTruth truth() const = 0;
 
   /// The point of Σ nearest to `query` (a local minimiser of the distance found from the
   /// nearest point of a dense precomputed set, then refined: Gauss-Newton / Levenberg-

@@ -22,7 +22,7 @@ struct Hole {
 
 struct TrimmedDefinition {
   std::string name;
-  SurfaceTruth truth;
+  verify::SurfaceTruth truth;
   std::shared_ptr<const Surface> base;
   std::vector<Hole> holes;  ///< pairwise disjoint, each cutting a disk from the base
   std::optional<double> proven_reach_bound;
@@ -35,7 +35,7 @@ class TrimmedSurface final : public Surface {
   explicit TrimmedSurface(TrimmedDefinition definition);
 
   [[nodiscard]] std::string name() const override { return def_.name; }
-  [[nodiscard]] SurfaceTruth truth() const override { return def_.truth; }
+  [[nodiscard]] verify::SurfaceTruth truth() const override { return def_.truth; }
   /// The base's closest point; when it falls in a hole, the nearest point of that hole's
   /// boundary circle (alternating projections onto the base and the sphere ∂B, then a
   /// tangent walk along the circle).

@@ -37,6 +37,10 @@ struct Mismatch {
 /// One mismatch as text, "<key>: expected <json>, found <json>", the commands' MISMATCH line.
 [[nodiscard]] std::string to_string(const Mismatch& mismatch);
 
+/// The mismatches as one line: each as to_string(const Mismatch&), joined with "; " ("" when
+/// there is none).
+[[nodiscard]] std::string to_string(const std::vector<Mismatch>& mismatches);
+
 /// The expectation a command was given: `inline_json` (the text of `--expect`) when not empty,
 /// else the contents of the file `path` (`--expect-file`) when not empty, else nullopt.
 /// \throws InputError naming the source ("--expect" or the file) if the file cannot be read,

@@ -1,0 +1,62 @@
+#pragma once
+/// \file surface_truth.hpp
+/// The topology a reconstruction must have, known by construction (the generators' surfaces
+/// produce it), and the one comparison of a topology report against it.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <isopeel/verify/expectation.hpp>
+#include <isopeel/verify/topology.hpp>
+
+namespace isopeel::verify {
+
+/// The topology of a compact surface Σ, known by construction (each catalogue surface's
+/// values are derived by hand in docs/surfaces.md), in the vocabulary of TopologyReport.
+struct SurfaceTruth {
+  long components = 1;
+  long euler_characteristic = 2;
+  long boundary_loops = 0;
+  bool orientable = true;
+  std::optional<long> genus;      ///< orientable only: g = (2 − χ − b)/2
+  std::optional<long> crosscaps;  ///< non-orientable only: k = 2 − χ − b
+  /// surface_name(orientable, g or k, b), e.g. "Möbius band".
+  std::string classification;
+  /// Bands with an even number k of half-twists: linking number k/2 of the two boundary
+  /// loops, both oriented along the core (direction of increasing angle).
+  std::optional<long> boundary_linking_number;
+  /// Bands with an odd number k of half-twists: the knot type of the single boundary loop,
+  /// "unknot" (k = ±1), "trefoil" (k = ±3), else "torus knot T(2,k)".
+  std::optional<std::string> boundary_knot;
+
+  friend bool operator==(const SurfaceTruth&, const SurfaceTruth&) = default;
+};
+
+/// Builds the truth of a connected surface from orientability, g or k, and b; χ follows from
+/// the classification (χ = 2 − 2g − b orientable, 2 − k − b non-orientable) and the name
+/// from surface_name. \pre genus_or_crosscaps ≥ 0 (≥ 1 if non-orientable), b ≥ 0.
+[[nodiscard]] SurfaceTruth connected_surface_truth(bool orientable, long genus_or_crosscaps,
+                                                   long boundary_loops);
+
+/// The truth as JSON with the keys `isopeel verify --json` prints for the whole complex:
+/// "components", "euler_characteristic", "boundary_loops", "orientable", "manifold" (always
+/// true: every catalogue surface is a 2-manifold), "genus" and "crosscaps" (each only when
+/// defined, as verify does), "classification"; plus "boundary_linking_number" /
+/// "boundary_knot" when defined.
+[[nodiscard]] nlohmann::json to_json(const SurfaceTruth& truth);
+
+/// Where `report` differs from `truth`: one Mismatch {key, expected, found} per differing
+/// invariant, in the order "euler_characteristic", "boundary_loops", "orientable",
+/// "manifold" (expected true), "components"; empty when they all agree. These are the
+/// invariants of Σ that an isotopy to the reconstruction keeps (Theorems 1 and 3) and that
+/// topology() computes; for a connected Σ they determine the genus or the crosscaps (by the
+/// classification theorem, g = (2 − χ − b)/2, k = 2 − χ − b), so those are not compared
+/// again. Example: a Möbius band's truth against an annulus's report (χ 0, b 2, orientable)
+/// gives boundary_loops (1 vs 2) and orientable (false vs true). Complexity: O(1).
+[[nodiscard]] std::vector<Mismatch> compare_to_truth(const TopologyReport& report,
+                                                     const SurfaceTruth& truth);
+
+}  // namespace isopeel::verify
