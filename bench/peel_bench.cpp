@@ -37,11 +37,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <isopeel/reference/alpha_complex.hpp>
-#include <isopeel/reference/peel.hpp>
+#include <isopeel/reference/reconstruction.hpp>
 #include <isopeel/verify/allocator_policy.hpp>
 #include <isopeel/verify/mesh_writer.hpp>
-#include <isopeel/verify/orientation.hpp>
 #include <isopeel/verify/point_io.hpp>
 
 namespace {
@@ -237,27 +235,22 @@ int main(int argc, char** argv) {
         auto t = Clock::now();
         const auto points = isopeel::verify::read_points(input);
         m.values[0] = since(t);
-        isopeel::reference::AlphaComplexOptions options;
-        options.parallel = parallel;
-        auto k = isopeel::reference::alpha_complex(points, options);
-        m.values[1] = k.delaunay_seconds;
-        m.values[2] = k.classify_seconds;
-        m.values[3] = k.complex_seconds;
-        m.counts[0] = static_cast<long>(k.complex.counts().tetrahedra);
+        // As `isopeel peel` (no --sequence): the α-complex, the peel, the output oriented
+        // (its topology report comes from the same pass), then written.
+        isopeel::reference::ReconstructionOptions options;
+        options.alpha_complex.parallel = parallel;
+        options.peel.record_sequence = false;
+        const auto r = isopeel::reference::reconstruct_with_peel(points, options);
+        m.values[1] = r.delaunay_seconds;
+        m.values[2] = r.classify_seconds;
+        m.values[3] = r.complex_seconds;
+        m.values[4] = r.peel_seconds;
+        m.values[7] = r.orientation_seconds;
+        m.counts[0] = static_cast<long>(r.peel.before.tetrahedra);
+        m.counts[1] = static_cast<long>(r.peel.stuck.size());
+        m.counts[2] = r.oriented.report.boundary_loops;
         t = Clock::now();
-        auto result = isopeel::reference::peel(std::move(k.complex),
-                                               isopeel::reference::PeelOptions{}, points);
-        m.values[4] = since(t);
-        m.counts[1] = static_cast<long>(result.stuck.size());
-        // As `isopeel peel`: orient the output (its topology report comes from the same
-        // pass), then write it.
-        t = Clock::now();
-        const auto oriented = isopeel::verify::orient_consistently(result.surface);
-        m.values[7] = since(t);
-        m.counts[2] = oriented.report.boundary_loops;
-        t = Clock::now();
-        isopeel::verify::write_mesh(output, points,
-                                    oriented.all_oriented ? oriented.complex : result.surface);
+        isopeel::verify::write_mesh(output, points, r.output());
         m.values[5] = since(t);
         m.values[6] = since(t0);
       }));

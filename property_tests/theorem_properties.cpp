@@ -11,39 +11,32 @@
 #include <isopeel/generators/catalog.hpp>
 #include <isopeel/generators/sample_quality.hpp>
 #include <isopeel/generators/sampler.hpp>
-#include <isopeel/reference/alpha_complex.hpp>
-#include <isopeel/reference/peel.hpp>
+#include <isopeel/reference/reconstruction.hpp>
 #include <isopeel/verify/surface_truth.hpp>
-#include <isopeel/verify/topology.hpp>
 
 #include "peel_support.hpp"
 
 namespace isopeel::property_tests {
 namespace {
 
-struct Reconstruction {
-  reference::PeelResult peel;
-  verify::TopologyReport topology;
-};
-
-Reconstruction reconstruct(const std::vector<Point3>& points, reference::PeelOrder order,
-                           std::optional<double> alpha = std::nullopt) {
-  reference::AlphaComplexOptions options;
-  options.alpha = alpha;
-  const auto k = reference::alpha_complex(points, options);
-  auto result = reference::peel(k.complex, {order, false}, points);
-  auto topology = verify::topology(result.surface);
-  return {std::move(result), std::move(topology)};
+reference::PeelReconstruction reconstruct(const std::vector<Point3>& points,
+                                          reference::PeelOrder order,
+                                          std::optional<double> alpha = std::nullopt) {
+  reference::ReconstructionOptions options;
+  options.alpha_complex.alpha = alpha;
+  options.peel = {order, false};
+  return reference::reconstruct_with_peel(points, options);
 }
 
 /// No stuck tetrahedron, and the output has Σ's invariants (verify::compare_to_truth).
-bool is_right(const Reconstruction& r, const verify::SurfaceTruth& truth) {
-  return r.peel.stuck.empty() && verify::compare_to_truth(r.topology, truth).empty();
+bool is_right(const reference::PeelReconstruction& r, const verify::SurfaceTruth& truth) {
+  return r.peel.stuck.empty() && verify::compare_to_truth(r.oriented.report, truth).empty();
 }
 
-void assert_matches_truth(const Reconstruction& r, const verify::SurfaceTruth& truth) {
+void assert_matches_truth(const reference::PeelReconstruction& r,
+                          const verify::SurfaceTruth& truth) {
   RC_ASSERT(r.peel.stuck.empty());
-  const auto mismatches = verify::compare_to_truth(r.topology, truth);
+  const auto mismatches = verify::compare_to_truth(r.oriented.report, truth);
   RC_LOG() << verify::to_string(mismatches) << '\n';
   RC_ASSERT(mismatches.empty());
 }

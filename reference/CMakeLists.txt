@@ -14,6 +14,7 @@ isopeel_library(reference SOURCES
   src/compatibility.cpp
   src/sequence_validation.cpp
   src/canonical_sequence.cpp
+  src/reconstruction.cpp
 )
 # OpenMesh 9's PropertyT<Vec3d>::push_back default-constructs an uninitialised VectorT, which
 # GCC 12 at -O1 (the asan preset) reports as maybe-uninitialized inside OpenMesh's headers.
@@ -32,5 +33,6 @@ if(ISOPEEL_BUILD_TESTS)
     tests/sequence_validation_test.cpp
     tests/canonical_sequence_test.cpp
     tests/peel_reconstruction_test.cpp
+    tests/reconstruction_test.cpp
     LIBS isopeel::reference isopeel::generators CGAL::CGAL CGAL::TBB_support)
 endif()

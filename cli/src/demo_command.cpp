@@ -10,17 +10,14 @@
 #include <memory>
 #include <sstream>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include <isopeel/generators/catalog.hpp>
 #include <isopeel/generators/sample_quality.hpp>
 #include <isopeel/generators/sampler.hpp>
-#include <isopeel/reference/alpha_complex.hpp>
-#include <isopeel/reference/peel.hpp>
+#include <isopeel/reference/reconstruction.hpp>
 #include <isopeel/verify/expectation.hpp>
 #include <isopeel/verify/mesh_writer.hpp>
-#include <isopeel/verify/orientation.hpp>
 #include <isopeel/verify/point_io.hpp>
 #include <isopeel/verify/surface_truth.hpp>
 #include <isopeel/verify/topology.hpp>
@@ -74,21 +71,20 @@ void add_demo_command(CLI::App& app, CommandContext& context) {
       const auto sample = generators::sample(*surface, sampler);
       const auto quality = generators::measure_sample(*surface, sample.points);
 
-      auto k = reference::alpha_complex(sample.points);  // α = 6 × max NN (§5)
-      const auto result = reference::peel(std::move(k.complex), {}, sample.points);
-      // The report of the orientation pass is topology(result.surface), from the same pass.
-      const auto oriented = verify::orient_consistently(result.surface);
-      const verify::TopologyReport& report = oriented.report;
+      // PEEL at the defaults: α = 6 × max NN (§5), top-down.
+      const auto r = reference::reconstruct_with_peel(sample.points);
+      const reference::PeelResult& result = r.peel;
+      const verify::TopologyReport& report = r.oriented.report;
       const auto mismatches = verify::compare_to_truth(report, surface->truth());
       const bool match = mismatches.empty() && result.stuck.empty();
       all_match = all_match && match;
 
       const auto dir = std::filesystem::path(*output_dir);
       verify::write_points(dir / (c.label + ".xyz"), sample.points);
-      verify::write_mesh(dir / (c.label + ".off"), sample.points, oriented.complex);
+      verify::write_mesh(dir / (c.label + ".off"), sample.points, r.oriented.complex);
 
       std::cout << std::left << std::setw(22) << c.spec << std::setw(8) << sample.points.size()
-                << std::setw(10) << format_double(k.alpha) << std::setw(11)
+                << std::setw(10) << format_double(r.alpha) << std::setw(11)
                 << (quality.in_window ? "yes" : "no") << std::setw(7)
                 << result.top_down_peels + result.other_peels << std::setw(7) << result.stuck.size()
                 << std::setw(5) << report.euler_characteristic << std::setw(10)

@@ -10,18 +10,17 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include <isopeel/reference/alpha_complex.hpp>
-#include <isopeel/reference/peel.hpp>
+#include <isopeel/reference/reconstruction.hpp>
 #include <isopeel/reference/sequence_io.hpp>
 #include <isopeel/verify/alpha_rule.hpp>
 #include <isopeel/verify/errors.hpp>
 #include <isopeel/verify/expectation.hpp>
 #include <isopeel/verify/file_extension.hpp>
 #include <isopeel/verify/mesh_writer.hpp>
-#include <isopeel/verify/orientation.hpp>
 #include <isopeel/verify/point_io.hpp>
 #include <isopeel/verify/topology.hpp>
 
@@ -34,10 +33,9 @@ namespace {
 struct PeelArguments {
   std::string points;
   std::string output;
-  std::optional<double> alpha;         // set from alpha_value when --alpha was given
-  std::optional<double> alpha_factor;  // likewise
+  std::optional<double> alpha;  // set from alpha_value when --alpha was given
   double alpha_value = 0.0;
-  double alpha_factor_value = verify::kDefaultAlphaFactor;
+  double alpha_factor = verify::kDefaultAlphaFactor;
   std::string order = "top-down";
   std::string sequence;
   std::string expect;       // inline JSON
@@ -50,14 +48,6 @@ struct PeelArguments {
 constexpr const char* kPeelKeys[] = {
     "stuck_tetrahedra", "leftover_edges", "leftover_vertices", "peels",
     "top_down_peels",   "other_peels",    "duplicate_points"};
-
-nlohmann::json counts_json(const reference::ComplexCounts& c) {
-  return {{"vertices", c.vertices},
-          {"edges", c.edges},
-          {"triangles", c.triangles},
-          {"tetrahedra", c.tetrahedra},
-          {"euler_characteristic", c.euler_characteristic}};
-}
 
 // Progress on stderr, only once the run has taken more than a second.
 class Progress {
@@ -75,130 +65,138 @@ class Progress {
   Clock::time_point start_ = Clock::now();
 };
 
-int run_peel(const PeelArguments& args) {
-  // Everything that can be bad input is checked before any output is written.
+/// What the command line asks for beyond the file names, checked.
+struct CheckedArguments {
+  reference::PeelOrder order = reference::PeelOrder::TopDown;
+  std::optional<nlohmann::json> expected;
+};
+
+/// Everything that can be bad input, checked before any work or output: the output format,
+/// the peel order, and the expectation (readable, and naming only known keys).
+/// \throws InputError.
+CheckedArguments check_arguments(const PeelArguments& args) {
   const std::string ext = verify::lower_extension(args.output);
   if (ext != ".off" && ext != ".ply" && ext != ".obj") {
     throw InputError(args.output + ": unknown output format '" + ext +
                      "' (expected .off, .ply or .obj)");
   }
-  const reference::PeelOrder order = reference::parse_peel_order(args.order);
-  const std::optional<nlohmann::json> expected =
-      verify::read_expectation(args.expect, args.expect_file);
-  if (expected) {
-    // Unknown keys are bad usage: reject them before any work or output.
+  CheckedArguments checked;
+  checked.order = reference::parse_peel_order(args.order);
+  checked.expected = verify::read_expectation(args.expect, args.expect_file);
+  if (checked.expected) {
     nlohmann::json keys_only = verify::to_json(verify::TopologyReport{});
     for (const char* key : kPeelKeys) keys_only[key] = 0;
-    (void)verify::compare_to_expectation(keys_only, *expected);
+    (void)verify::compare_to_expectation(keys_only, *checked.expected);
   }
+  return checked;
+}
 
+/// The pipeline's options from the command line; progress is reported after the α-complex
+/// and the peel (`progress` must outlive the reconstruction).
+reference::ReconstructionOptions reconstruction_options(const PeelArguments& args,
+                                                        reference::PeelOrder order,
+                                                        Progress& progress) {
+  reference::ReconstructionOptions options;
+  options.alpha_complex.alpha = args.alpha;
+  options.alpha_complex.alpha_factor = args.alpha_factor;
+  options.alpha_complex.parallel = args.parallel;
+  options.alpha_complex.source = args.points;
+  options.peel.order = order;
+  options.peel.record_sequence = !args.sequence.empty();
+  options.after_stage = [&progress](reference::ReconstructionStage stage) {
+    if (stage == reference::ReconstructionStage::AlphaComplex) progress.stage("α-complex");
+    if (stage == reference::ReconstructionStage::Peel) progress.stage("peeled");
+  };
+  return options;
+}
+
+/// The expectation checked against the output's topology report plus the peel's own keys,
+/// so that it may also ask for "stuck_tetrahedra": 0 or "leftover_edges": 0.
+std::vector<verify::Mismatch> check_expectation(const nlohmann::json& summary,
+                                                const std::optional<nlohmann::json>& expected) {
+  if (!expected) return {};
+  nlohmann::json checked = summary.at("output");
+  for (const char* key : kPeelKeys) checked[key] = summary.at(key);
+  return verify::compare_to_expectation(checked, *expected);
+}
+
+/// The mesh (oriented when possible) and, when asked for, the peel sequence.
+void write_outputs(const PeelArguments& args, const std::vector<Point3>& points,
+                   const reference::PeelReconstruction& r) {
+  verify::write_mesh(args.output, points, r.output());
+  if (!args.sequence.empty()) reference::write_sequence(args.sequence, r.peel.sequence);
+}
+
+/// The summary (reference's to_json), with the expectation's verdict when one was given.
+void print_json(const nlohmann::json& summary, const std::optional<nlohmann::json>& expected,
+                const std::vector<verify::Mismatch>& mismatches) {
+  nlohmann::json out = summary;
+  if (expected) {
+    out["expectation_met"] = mismatches.empty();
+    out["mismatches"] = verify::to_json(mismatches);
+  }
+  std::cout << out.dump(2) << '\n';
+}
+
+/// The summary for a reader: the α-complex, the peels, the output's topology, the files
+/// written and the expectation's mismatches, one line each.
+void print_text(const PeelArguments& args, const reference::PeelReconstruction& r,
+                const std::optional<nlohmann::json>& expected,
+                const std::vector<verify::Mismatch>& mismatches) {
+  const reference::ComplexCounts& k = r.peel.before;
+  const reference::PeelResult& p = r.peel;
+  const verify::TopologyReport& report = r.oriented.report;
+  std::ostringstream s;
+  s << std::setprecision(std::numeric_limits<double>::max_digits10);
+  s << "points: " << r.point_count;
+  if (r.duplicate_points > 0) s << " (" << r.duplicate_points << " duplicates merged)";
+  s << "\nalpha: " << r.alpha << " (largest nearest-neighbour distance "
+    << r.largest_nearest_neighbour_distance << ")\n";
+  s << "alpha-complex: V " << k.vertices << ", E " << k.edges << ", F " << k.triangles << ", T "
+    << k.tetrahedra << ", chi " << k.euler_characteristic << "\n";
+  s << "peels: " << p.top_down_peels + p.other_peels << " (" << p.top_down_peels << " top-down, "
+    << p.other_peels << " other; order " << args.order << ")\n";
+  s << "stuck tetrahedra: " << p.stuck.size() << "\n";
+  if (!p.leftover_edges.empty() || !p.leftover_vertices.empty()) {
+    s << "leftover: " << p.leftover_edges.size() << " edges, " << p.leftover_vertices.size()
+      << " vertices on no triangle\n";
+  }
+  s << "output: V " << report.vertices << ", E " << report.edges << ", F " << report.faces
+    << ", chi " << report.euler_characteristic << ", boundary loops " << report.boundary_loops
+    << ", orientable " << (report.orientable ? "yes" : "no") << ", manifold "
+    << (report.manifold ? "yes" : "no") << ", components " << report.components;
+  if (!report.classification.empty()) s << " (" << report.classification << ")";
+  s << "\n";
+  s << "wrote " << args.output;
+  if (!args.sequence.empty()) s << " and " << args.sequence;
+  s << "\n";
+  if (expected && mismatches.empty()) s << "expectation: met\n";
+  for (const auto& m : mismatches) {
+    s << "MISMATCH " << verify::to_string(m) << "\n";
+  }
+  std::cout << s.str();
+}
+
+int run_peel(const PeelArguments& args) {
+  const CheckedArguments checked = check_arguments(args);
   Progress progress;
   const std::vector<Point3> points = verify::read_points(args.points);
   progress.stage("read " + std::to_string(points.size()) + " points");
 
-  reference::AlphaComplexOptions alpha_options;
-  alpha_options.alpha = args.alpha;
-  if (args.alpha_factor) alpha_options.alpha_factor = *args.alpha_factor;
-  alpha_options.parallel = args.parallel;
-  alpha_options.source = args.points;
-  reference::AlphaComplex k = reference::alpha_complex(points, alpha_options);
-  progress.stage("α-complex");
-  const reference::ComplexCounts k_counts = k.complex.counts();
+  const reference::PeelReconstruction r = reference::reconstruct_with_peel(
+      points, reconstruction_options(args, checked.order, progress));
+  const nlohmann::json summary = reference::to_json(r);
+  const std::vector<verify::Mismatch> mismatches = check_expectation(summary, checked.expected);
 
-  reference::PeelOptions peel_options;
-  peel_options.order = order;
-  peel_options.record_sequence = !args.sequence.empty();
-  reference::PeelResult result = reference::peel(std::move(k.complex), peel_options, points);
-  progress.stage("peeled");
-
-  verify::OrientedComplex oriented = verify::orient_consistently(result.surface);
-  const verify::TopologyReport& report = oriented.report;
-  const verify::TriangleComplex& to_write =
-      oriented.all_oriented ? oriented.complex : result.surface;
-
-  nlohmann::json summary;
-  summary["points"] = points.size();
-  summary["duplicate_points"] = k.duplicate_points;
-  summary["largest_nearest_neighbour_distance"] = k.largest_nearest_neighbour_distance;
-  summary["alpha"] = k.alpha;
-  summary["order"] = args.order;
-  summary["delaunay_cells"] = k.delaunay_cells;
-  summary["alpha_complex"] = counts_json(k_counts);
-  summary["peels"] = result.top_down_peels + result.other_peels;
-  summary["top_down_peels"] = result.top_down_peels;
-  summary["other_peels"] = result.other_peels;
-  summary["stuck_tetrahedra"] = result.stuck.size();
-  nlohmann::json stuck = nlohmann::json::array();
-  for (std::size_t i = 0; i < result.stuck.size() && i < 20; ++i) {
-    stuck.push_back({{"tet", result.stuck[i].tet},
-                     {"edge_triangle_counts", result.stuck[i].edge_triangle_counts}});
-  }
-  summary["stuck"] = stuck;
-  summary["leftover_edges"] = result.leftover_edges.size();
-  summary["leftover_vertices"] = result.leftover_vertices.size();
-  summary["after_peel"] = counts_json(result.after);
-  summary["oriented"] = oriented.all_oriented;
-  summary["output"] = verify::to_json(report);
-
-  std::vector<verify::Mismatch> mismatches;
-  if (expected) {
-    // The output's topology report plus the peel's own keys, so an expectation may also
-    // ask for "stuck_tetrahedra": 0 or "leftover_edges": 0.
-    nlohmann::json checked = summary["output"];
-    for (const char* key : kPeelKeys) checked[key] = summary[key];
-    mismatches = verify::compare_to_expectation(checked, *expected);
-  }
-
-  verify::write_mesh(args.output, points, to_write);
-  if (!args.sequence.empty()) {
-    result.sequence.point_count = points.size();
-    result.sequence.points_hash = reference::points_hash(points);
-    result.sequence.alpha = k.alpha;
-    reference::write_sequence(args.sequence, result.sequence);
-  }
+  write_outputs(args, points, r);
   progress.stage("written");
 
   if (args.json) {
-    nlohmann::json out = summary;
-    if (expected) {
-      out["expectation_met"] = mismatches.empty();
-      out["mismatches"] = verify::to_json(mismatches);
-    }
-    std::cout << out.dump(2) << '\n';
+    print_json(summary, checked.expected, mismatches);
   } else {
-    std::ostringstream s;
-    s << std::setprecision(std::numeric_limits<double>::max_digits10);
-    s << "points: " << points.size();
-    if (k.duplicate_points > 0) s << " (" << k.duplicate_points << " duplicates merged)";
-    s << "\nalpha: " << k.alpha << " (largest nearest-neighbour distance "
-      << k.largest_nearest_neighbour_distance << ")\n";
-    s << "alpha-complex: V " << k_counts.vertices << ", E " << k_counts.edges << ", F "
-      << k_counts.triangles << ", T " << k_counts.tetrahedra << ", chi "
-      << k_counts.euler_characteristic << "\n";
-    s << "peels: " << result.top_down_peels + result.other_peels << " (" << result.top_down_peels
-      << " top-down, " << result.other_peels << " other; order " << args.order << ")\n";
-    s << "stuck tetrahedra: " << result.stuck.size() << "\n";
-    if (!result.leftover_edges.empty() || !result.leftover_vertices.empty()) {
-      s << "leftover: " << result.leftover_edges.size() << " edges, "
-        << result.leftover_vertices.size() << " vertices on no triangle\n";
-    }
-    s << "output: V " << report.vertices << ", E " << report.edges << ", F " << report.faces
-      << ", chi " << report.euler_characteristic << ", boundary loops " << report.boundary_loops
-      << ", orientable " << (report.orientable ? "yes" : "no") << ", manifold "
-      << (report.manifold ? "yes" : "no") << ", components " << report.components;
-    if (!report.classification.empty()) s << " (" << report.classification << ")";
-    s << "\n";
-    s << "wrote " << args.output;
-    if (!args.sequence.empty()) s << " and " << args.sequence;
-    s << "\n";
-    if (expected && mismatches.empty()) s << "expectation: met\n";
-    for (const auto& m : mismatches) {
-      s << "MISMATCH " << verify::to_string(m) << "\n";
-    }
-    std::cout << s.str();
+    print_text(args, r, checked.expected, mismatches);
   }
-  if (!mismatches.empty()) return kExitCheckFailed;
-  return kExitOk;
+  return mismatches.empty() ? kExitOk : kExitCheckFailed;
 }
 
 }  // namespace
@@ -212,10 +210,10 @@ void add_peel_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("POINTS", args->points, "input points (.xyz, .ply, .off)")->required();
   cmd->add_option("-o,--output", args->output, "output mesh (.off, .ply, .obj)")->required();
   auto* alpha = cmd->add_option("--alpha", args->alpha_value, "α, the ball radius (not squared)");
-  auto* factor = cmd->add_option("--alpha-factor", args->alpha_factor_value,
-                                 "α = factor × the largest nearest-neighbour distance (§5)")
-                     ->capture_default_str()
-                     ->excludes(alpha);
+  cmd->add_option("--alpha-factor", args->alpha_factor,
+                  "α = factor × the largest nearest-neighbour distance (§5)")
+      ->capture_default_str()
+      ->excludes(alpha);
   cmd->add_option("--order", args->order,
                   "peel order: top-down (the paper's), any, bottom-up (see docs/peel.md)")
       ->capture_default_str();
@@ -232,9 +230,8 @@ void add_peel_command(CLI::App& app, CommandContext& context) {
   expect->excludes(expect_file);
   cmd->add_flag("--json", args->json, "print the summary as JSON");
   cmd->add_flag("--parallel", args->parallel, "build the Delaunay triangulation with TBB");
-  cmd->callback([args, alpha, factor, &context] {
+  cmd->callback([args, alpha, &context] {
     if (alpha->count() > 0) args->alpha = args->alpha_value;
-    if (factor->count() > 0) args->alpha_factor = args->alpha_factor_value;
     context.exit_status = run_peel(*args);
   });
 }

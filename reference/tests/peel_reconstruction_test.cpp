@@ -20,18 +20,16 @@
 #include <isopeel/generators/nearest_neighbours.hpp>
 #include <isopeel/generators/sample_quality.hpp>
 #include <isopeel/generators/sampler.hpp>
-#include <isopeel/reference/alpha_complex.hpp>
-#include <isopeel/reference/peel.hpp>
+#include <isopeel/reference/reconstruction.hpp>
 #include <isopeel/reference/surface_mesh.hpp>
 #include <isopeel/verify/surface_truth.hpp>
-#include <isopeel/verify/topology.hpp>
 
 namespace isopeel::reference {
 namespace {
 
 struct Reconstruction {
   std::vector<Point3> points;
-  PeelResult result;
+  PeelReconstruction result;
 };
 
 Reconstruction reconstruct(const generators::Surface& surface, std::size_t n, std::uint64_t seed) {
@@ -40,19 +38,19 @@ Reconstruction reconstruct(const generators::Surface& surface, std::size_t n, st
   options.seed = seed;
   Reconstruction out;
   out.points = generators::sample(surface, options).points;
-  const AlphaComplex k = alpha_complex(out.points);
+  out.result = reconstruct_with_peel(out.points);
   // Independent check of the default α: generators computes the largest nearest-neighbour
   // distance with its own grid search (no Delaunay).
-  EXPECT_DOUBLE_EQ(k.largest_nearest_neighbour_distance,
+  EXPECT_DOUBLE_EQ(out.result.largest_nearest_neighbour_distance,
                    generators::max_nearest_neighbour_distance(out.points));
-  EXPECT_DOUBLE_EQ(k.alpha, 6.0 * k.largest_nearest_neighbour_distance);
-  out.result = peel(k.complex, PeelOptions{}, out.points);
+  EXPECT_DOUBLE_EQ(out.result.alpha, 6.0 * out.result.largest_nearest_neighbour_distance);
   return out;
 }
 
-void expect_truth(const generators::Surface& surface, const PeelResult& r) {
+void expect_truth(const generators::Surface& surface, const PeelReconstruction& reconstruction) {
   const verify::SurfaceTruth truth = surface.truth();
-  const verify::TopologyReport t = verify::topology(r.surface);
+  const PeelResult& r = reconstruction.peel;
+  const verify::TopologyReport& t = reconstruction.oriented.report;
   EXPECT_TRUE(r.stuck.empty()) << r.stuck.size() << " stuck";
   EXPECT_EQ(r.other_peels, 0u);
   EXPECT_EQ(verify::to_string(verify::compare_to_truth(t, truth)), "")
@@ -71,7 +69,7 @@ TEST(PeelReconstruction, MoebiusBand) {
   const auto surface = generators::make_surface("band:twists=1");
   const Reconstruction r = reconstruct(*surface, 3000, 1);
   expect_truth(*surface, r.result);
-  EXPECT_FALSE(to_surface_mesh(r.result.surface, r.points).has_value());
+  EXPECT_FALSE(to_surface_mesh(r.result.peel.surface, r.points).has_value());
 }
 
 // Annulus: χ = 0, 2 boundary loops, orientable; as a halfedge mesh, same faces. The open
@@ -81,9 +79,9 @@ TEST(PeelReconstruction, Annulus) {
   const auto surface = generators::make_surface("cylinder");
   const Reconstruction r = reconstruct(*surface, 3000, 2);
   expect_truth(*surface, r.result);
-  const auto mesh = to_surface_mesh(r.result.surface, r.points);
+  const auto mesh = to_surface_mesh(r.result.peel.surface, r.points);
   ASSERT_TRUE(mesh.has_value());
-  EXPECT_EQ(mesh->n_faces(), r.result.surface.triangles.size());
+  EXPECT_EQ(mesh->n_faces(), r.result.peel.surface.triangles.size());
 }
 
 // Sphere with 3 holes: χ = 2 − 3 = −1, 3 boundary loops, orientable.
@@ -121,7 +119,8 @@ TEST_P(PeelInWindow, GivesTheTruthWithNoStuckTetrahedron) {
                            << ", upper = " << q.window_upper;
   expect_truth(*surface, r.result);
   // A halfedge mesh holds the output exactly when Σ is orientable.
-  EXPECT_EQ(to_surface_mesh(r.result.surface, r.points).has_value(), surface->truth().orientable);
+  EXPECT_EQ(to_surface_mesh(r.result.peel.surface, r.points).has_value(),
+            surface->truth().orientable);
 }
 
 INSTANTIATE_TEST_SUITE_P(Theorem3, PeelInWindow,

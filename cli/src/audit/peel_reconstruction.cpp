@@ -1,20 +1,15 @@
 #include "peel_reconstruction.hpp"
-#include <utility>
 
-#include <isopeel/reference/alpha_complex.hpp>
-#include <isopeel/reference/peel.hpp>
+#include <isopeel/reference/reconstruction.hpp>
 
 namespace isopeel::cli::audit {
 
 verify::TriangleComplex peel_reconstruction(const std::vector<Point3>& points) {
-  reference::AlphaComplexOptions alpha_options;
-  alpha_options.source = "peel input";
-  auto k = reference::alpha_complex(points, alpha_options);
-  reference::PeelOptions peel_options;
-  peel_options.order = reference::PeelOrder::TopDown;
-  peel_options.record_sequence = false;
-  auto result = reference::peel(std::move(k.complex), peel_options, points);
-  return std::move(result.surface);
+  reference::ReconstructionOptions options;
+  options.alpha_complex.source = "peel input";
+  options.peel.order = reference::PeelOrder::TopDown;
+  options.peel.record_sequence = false;
+  return reference::reconstruct_with_peel(points, options).output();
 }
 
 }  // namespace isopeel::cli::audit

@@ -8,9 +8,9 @@
 
 namespace isopeel::cli::audit {
 
-/// PEEL at its defaults (paper §3.4, §5): reference::alpha_complex at α = 6 × the largest
-/// nearest-neighbour distance, then reference::peel in the top-down order (no sequence
-/// recorded); the triangles left are the reconstruction, over indices into `points`.
+/// PEEL at its defaults (paper §3.4, §5): reference::reconstruct_with_peel at α = 6 × the
+/// largest nearest-neighbour distance, in the top-down order (no sequence recorded); its
+/// output (oriented where possible) is the reconstruction, over indices into `points`.
 /// \throws InputError for points alpha_complex rejects (too few, degenerate, non-finite).
 /// Complexity: that of alpha_complex (expected O(n log n)) plus peel (O(T log T)).
 [[nodiscard]] verify::TriangleComplex peel_reconstruction(const std::vector<Point3>& points);

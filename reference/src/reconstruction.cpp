@@ -1,0 +1,102 @@
+/// \file reconstruction.cpp
+/// reconstruct_with_peel(): the three stages of PEEL(P, α), timed; the results as JSON.
+
+#include <algorithm>
+#include <chrono>
+#include <utility>
+
+#include <isopeel/reference/reconstruction.hpp>
+#include <isopeel/reference/sequence_io.hpp>
+#include <isopeel/verify/topology.hpp>
+
+namespace isopeel::reference {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+void notify(const ReconstructionOptions& options, ReconstructionStage stage) {
+  if (options.after_stage) options.after_stage(stage);
+}
+
+}  // namespace
+
+PeelReconstruction reconstruct_with_peel(const std::vector<Point3>& points,
+                                         const ReconstructionOptions& options) {
+  PeelReconstruction r;
+  AlphaComplex k = alpha_complex(points, options.alpha_complex);
+  r.point_count = k.point_count;
+  r.alpha = k.alpha;
+  r.largest_nearest_neighbour_distance = k.largest_nearest_neighbour_distance;
+  r.duplicate_points = k.duplicate_points;
+  r.delaunay_cells = k.delaunay_cells;
+  r.delaunay_seconds = k.delaunay_seconds;
+  r.classify_seconds = k.classify_seconds;
+  r.complex_seconds = k.complex_seconds;
+  notify(options, ReconstructionStage::AlphaComplex);
+
+  auto start = Clock::now();
+  r.peel = peel(std::move(k.complex), options.peel, points);
+  r.peel_seconds = seconds_since(start);
+  if (options.peel.record_sequence) {
+    r.peel.sequence.point_count = points.size();
+    r.peel.sequence.points_hash = points_hash(points);
+    r.peel.sequence.alpha = k.alpha;
+  }
+  notify(options, ReconstructionStage::Peel);
+
+  start = Clock::now();
+  r.oriented = verify::orient_consistently(r.peel.surface);
+  r.orientation_seconds = seconds_since(start);
+  notify(options, ReconstructionStage::Orientation);
+  return r;
+}
+
+nlohmann::json to_json(const ComplexCounts& counts) {
+  return {{"vertices", counts.vertices},
+          {"edges", counts.edges},
+          {"triangles", counts.triangles},
+          {"tetrahedra", counts.tetrahedra},
+          {"euler_characteristic", counts.euler_characteristic}};
+}
+
+nlohmann::json to_json(const StuckTetrahedron& stuck) {
+  return {{"tet", stuck.tet}, {"edge_triangle_counts", stuck.edge_triangle_counts}};
+}
+
+nlohmann::json to_json(const PeelResult& result) {
+  nlohmann::json listed = nlohmann::json::array();
+  const std::size_t n = std::min(result.stuck.size(), kListedStuckTetrahedra);
+  for (std::size_t i = 0; i < n; ++i) listed.push_back(to_json(result.stuck[i]));
+  nlohmann::json j;
+  j["order"] = result.sequence.order;
+  j["peels"] = result.top_down_peels + result.other_peels;
+  j["top_down_peels"] = result.top_down_peels;
+  j["other_peels"] = result.other_peels;
+  j["stuck_tetrahedra"] = result.stuck.size();
+  j["stuck"] = std::move(listed);
+  j["leftover_edges"] = result.leftover_edges.size();
+  j["leftover_vertices"] = result.leftover_vertices.size();
+  j["after_peel"] = to_json(result.after);
+  return j;
+}
+
+nlohmann::json to_json(const PeelReconstruction& reconstruction) {
+  const PeelReconstruction& r = reconstruction;
+  nlohmann::json j = to_json(r.peel);
+  j["points"] = r.point_count;
+  j["duplicate_points"] = r.duplicate_points;
+  j["largest_nearest_neighbour_distance"] = r.largest_nearest_neighbour_distance;
+  j["alpha"] = r.alpha;
+  j["delaunay_cells"] = r.delaunay_cells;
+  j["alpha_complex"] = to_json(r.peel.before);
+  j["oriented"] = r.oriented.all_oriented;
+  j["output"] = verify::to_json(r.oriented.report);
+  return j;
+}
+
+}  // namespace isopeel::reference

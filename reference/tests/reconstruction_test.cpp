@@ -1,0 +1,75 @@
+/// \file reconstruction_test.cpp
+/// reconstruct_with_peel() as a pipeline: the stages it reports, the sequence it completes,
+/// the output it hands on and its JSON summary, each checked against the stage's own result
+/// (peel.hpp, sequence_io.hpp, verify's to_json) on a sampled open cylinder.
+
+#include <algorithm>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <isopeel/generators/catalog.hpp>
+#include <isopeel/generators/sampler.hpp>
+#include <isopeel/reference/reconstruction.hpp>
+#include <isopeel/reference/sequence_io.hpp>
+#include <isopeel/verify/topology.hpp>
+
+namespace isopeel::reference {
+namespace {
+
+std::vector<Point3> cylinder_points() {
+  generators::SamplerOptions options;
+  options.n = 2000;
+  options.seed = 4;
+  return generators::sample(*generators::make_surface("cylinder"), options).points;
+}
+
+TEST(Reconstruction, ReportsEachStageInOrderAndCompletesTheSequence) {
+  const auto points = cylinder_points();
+  std::vector<ReconstructionStage> stages;
+  ReconstructionOptions options;
+  options.after_stage = [&](ReconstructionStage s) { stages.push_back(s); };
+  const PeelReconstruction r = reconstruct_with_peel(points, options);
+  EXPECT_EQ(stages, (std::vector<ReconstructionStage>{ReconstructionStage::AlphaComplex,
+                                                      ReconstructionStage::Peel,
+                                                      ReconstructionStage::Orientation}));
+  // Every peel is recorded (peel.hpp), and the sequence can be written as is.
+  EXPECT_EQ(r.peel.sequence.steps.size(), r.peel.top_down_peels + r.peel.other_peels);
+  EXPECT_EQ(r.peel.sequence.point_count, points.size());
+  EXPECT_EQ(r.peel.sequence.points_hash, points_hash(points));
+  EXPECT_EQ(r.peel.sequence.alpha, r.alpha);
+  EXPECT_EQ(r.point_count, points.size());
+}
+
+// The open cylinder is orientable, so its output is the oriented copy; its report is that of
+// the surface as peeled (orientation changes no face's vertex set).
+TEST(Reconstruction, HandsOnTheOrientedOutputWithItsReport) {
+  const auto points = cylinder_points();
+  ReconstructionOptions options;
+  options.peel.record_sequence = false;
+  const PeelReconstruction r = reconstruct_with_peel(points, options);
+  EXPECT_TRUE(r.peel.sequence.steps.empty());
+  EXPECT_TRUE(r.peel.sequence.points_hash.empty());
+  ASSERT_TRUE(r.oriented.all_oriented);
+  EXPECT_EQ(&r.output(), &r.oriented.complex);
+  EXPECT_EQ(r.oriented.report, verify::topology(r.peel.surface));
+}
+
+TEST(Reconstruction, JsonSummaryHasEachStagesNumbers) {
+  const PeelReconstruction r = reconstruct_with_peel(cylinder_points());
+  const nlohmann::json j = to_json(r);
+  EXPECT_EQ(j.at("points"), r.point_count);
+  EXPECT_EQ(j.at("alpha"), r.alpha);
+  EXPECT_EQ(j.at("alpha_complex"), to_json(r.peel.before));
+  EXPECT_EQ(j.at("alpha_complex").at("tetrahedra"), r.peel.before.tetrahedra);
+  EXPECT_EQ(j.at("after_peel"), to_json(r.peel.after));
+  EXPECT_EQ(j.at("order"), "top-down");
+  EXPECT_EQ(j.at("peels"), r.peel.top_down_peels + r.peel.other_peels);
+  EXPECT_EQ(j.at("stuck_tetrahedra"), r.peel.stuck.size());
+  EXPECT_EQ(j.at("stuck").size(), std::min(r.peel.stuck.size(), kListedStuckTetrahedra));
+  EXPECT_EQ(j.at("oriented"), r.oriented.all_oriented);
+  EXPECT_EQ(j.at("output"), verify::to_json(r.oriented.report));
+}
+
+}  // namespace
+}  // namespace isopeel::reference
