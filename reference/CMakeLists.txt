@@ -13,6 +13,7 @@ isopeel_library(reference SOURCES
   src/compatibility.cpp
   src/sequence_validation.cpp
   src/canonical_sequence.cpp
+  src/reconstruction.cpp
 )
 target_link_libraries(isopeel_reference PUBLIC isopeel::verify PRIVATE CGAL::CGAL CGAL::TBB_support)
 
@@ -28,5 +29,6 @@ if(ISOPEEL_BUILD_TESTS)
     tests/sequence_validation_test.cpp
     tests/canonical_sequence_test.cpp
     tests/peel_reconstruction_test.cpp
+    tests/reconstruction_test.cpp
     LIBS isopeel::reference isopeel::generators CGAL::CGAL CGAL::TBB_support)
 endif()

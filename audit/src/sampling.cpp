@@ -2,7 +2,6 @@
 #include <string>
 
 #include <isopeel/audit/sampling.hpp>
-#include <isopeel/audit/verdict.hpp>
 #include <isopeel/core/errors.hpp>
 #include <isopeel/generators/catalog.hpp>
 #include <isopeel/generators/sampler.hpp>
@@ -51,7 +50,7 @@ PreparedSample prepare_sample(const AuditCase& audit_case) {
   options.seed = audit_case.seed;
   PreparedSample prepared;
   prepared.points = generators::sample(*surface, options).points;
-  prepared.truth = summary_of(generators::to_json(surface->truth()));
+  prepared.truth = surface->truth();
   return prepared;
 }
 

@@ -10,18 +10,16 @@
 #include <memory>
 #include <sstream>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include <isopeel/generators/catalog.hpp>
 #include <isopeel/generators/sample_quality.hpp>
 #include <isopeel/generators/sampler.hpp>
-#include <isopeel/reference/alpha_complex.hpp>
-#include <isopeel/reference/peel.hpp>
+#include <isopeel/reference/reconstruction.hpp>
 #include <isopeel/verify/expectation.hpp>
 #include <isopeel/verify/mesh_writer.hpp>
-#include <isopeel/verify/orientation.hpp>
 #include <isopeel/verify/point_io.hpp>
+#include <isopeel/verify/surface_truth.hpp>
 #include <isopeel/verify/topology.hpp>
 
 #include "commands.hpp"
@@ -36,17 +34,6 @@ struct DemoCase {
   std::string spec;   ///< generators catalogue spec
   std::size_t points;
 };
-
-/// The keys of a surface's truth that PEEL's output must match (Theorem 3: isotopic to Σ).
-nlohmann::json expected_topology(const generators::SurfaceTruth& truth) {
-  const nlohmann::json all = generators::to_json(truth);
-  nlohmann::json keys;
-  for (const char* key : {"components", "euler_characteristic", "boundary_loops", "orientable",
-                          "manifold", "genus", "crosscaps"}) {
-    if (all.contains(key)) keys[key] = all[key];
-  }
-  return keys;
-}
 
 std::string format_double(double x) {
   std::ostringstream out;
@@ -84,31 +71,26 @@ void add_demo_command(CLI::App& app, CommandContext& context) {
       const auto sample = generators::sample(*surface, sampler);
       const auto quality = generators::measure_sample(*surface, sample.points);
 
-      auto k = reference::alpha_complex(sample.points);  // α = 6 × max NN (§5)
-      const auto result = reference::peel(std::move(k.complex), {}, sample.points);
-      // The report of the orientation pass is topology(result.surface), from the same pass.
-      const auto oriented = verify::orient_consistently(result.surface);
-      const verify::TopologyReport& report = oriented.report;
-      const auto mismatches = verify::compare_to_expectation(verify::to_json(report),
-                                                             expected_topology(surface->truth()));
+      // PEEL at the defaults: α = 6 × max NN (§5), top-down.
+      const auto r = reference::reconstruct_with_peel(sample.points);
+      const reference::PeelResult& result = r.peel;
+      const verify::TopologyReport& report = r.oriented.report;
+      const auto mismatches = verify::compare_to_truth(report, surface->truth());
       const bool match = mismatches.empty() && result.stuck.empty();
       all_match = all_match && match;
 
       const auto dir = std::filesystem::path(*output_dir);
       verify::write_points(dir / (c.label + ".xyz"), sample.points);
-      verify::write_mesh(dir / (c.label + ".off"), sample.points, oriented.complex);
+      verify::write_mesh(dir / (c.label + ".off"), sample.points, r.oriented.complex);
 
       std::cout << std::left << std::setw(22) << c.spec << std::setw(8) << sample.points.size()
-                << std::setw(10) << format_double(k.alpha) << std::setw(11)
+                << std::setw(10) << format_double(r.alpha) << std::setw(11)
                 << (quality.in_window ? "yes" : "no") << std::setw(7)
                 << result.top_down_peels + result.other_peels << std::setw(7) << result.stuck.size()
                 << std::setw(5) << report.euler_characteristic << std::setw(10)
                 << report.boundary_loops << std::setw(11) << (report.orientable ? "yes" : "no")
                 << (match ? "match" : "MISMATCH") << '\n';
-      for (const auto& m : mismatches) {
-        std::cout << "    " << m.key << ": expected " << m.expected.dump() << ", found "
-                  << m.found.dump() << '\n';
-      }
+      for (const auto& m : mismatches) std::cout << "    " << verify::to_string(m) << '\n';
     }
     std::cout << "\nin window: whether the sample meets Theorem 3's hypothesis as measured "
                  "(6*eps*rho < alpha <= min(12*eps*rho, rho/2), see isopeel conditions);\n"

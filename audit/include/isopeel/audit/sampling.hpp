@@ -5,15 +5,15 @@
 #include <vector>
 
 #include <isopeel/audit/audit_case.hpp>
-#include <isopeel/audit/case_result.hpp>
 #include <isopeel/verify/complex.hpp>
+#include <isopeel/verify/surface_truth.hpp>
 
 namespace isopeel::audit {
 
 /// The points given to every reconstructor of a case, and what they must reconstruct.
 struct PreparedSample {
   std::vector<Point3> points;
-  TopologySummary truth;  ///< from generators' to_json(Surface::truth()), verify's keys
+  verify::SurfaceTruth truth;  ///< generators' Surface::truth()
 };
 
 /// Checks, before any work, that the recipe's surface spec and sampler name are valid

@@ -68,7 +68,7 @@ struct ChartSolverTolerances {
 /// Everything that defines a chart surface.
 struct ChartDefinition {
   std::string name;  ///< canonical spec (Surface::name())
-  SurfaceTruth truth;
+  verify::SurfaceTruth truth;
   ChartDomain domain;
   /// The exact parametrisation; must be C² and respect the identifications of `domain`.
   std::function<Point3(double u, double v)> evaluate;
@@ -84,7 +84,7 @@ class ChartSurface final : public CachedSurface {
   explicit ChartSurface(ChartDefinition definition);
 
   [[nodiscard]] std::string name() const override { return def_.name; }
-  [[nodiscard]] SurfaceTruth truth() const override { return def_.truth; }
+  [[nodiscard]] verify::SurfaceTruth truth() const override { return def_.truth; }
   [[nodiscard]] ClosestPoint closest_point(const Point3& query) const override;
   /// `resolution` columns along u, and rows along v in proportion to the lengths of the two
   /// parameter directions (at least 4). Seams and poles share vertices.

@@ -21,7 +21,7 @@ namespace isopeel::generators {
 
 struct ImplicitDefinition {
   std::string name;
-  SurfaceTruth truth;
+  verify::SurfaceTruth truth;
   std::function<double(const Point3&)> function;  ///< F, C² near Σ
   std::array<Point3, 2> box;                      ///< contains Σ strictly inside
   std::size_t sampling_resolution = 72;           ///< grid of the sampling mesh
@@ -33,7 +33,7 @@ class ImplicitSurface final : public CachedSurface {
   explicit ImplicitSurface(ImplicitDefinition definition);
 
   [[nodiscard]] std::string name() const override { return def_.name; }
-  [[nodiscard]] SurfaceTruth truth() const override { return def_.truth; }
+  [[nodiscard]] verify::SurfaceTruth truth() const override { return def_.truth; }
   /// From the nearest sampling-mesh vertex: y ← P(y + T_y(q − y)) with T_y the projection on
   /// the tangent plane and P the Newton projection onto F = 0 (project()), until the step is
   /// < 1e-13, at most 60 times.

@@ -21,7 +21,7 @@ struct Hole {
 
 struct TrimmedDefinition {
   std::string name;
-  SurfaceTruth truth;
+  verify::SurfaceTruth truth;
   std::shared_ptr<const Surface> base;
   std::vector<Hole> holes;  ///< pairwise disjoint, each cutting a disk from the base
   std::optional<double> proven_reach_bound;
@@ -34,7 +34,7 @@ class TrimmedSurface final : public CachedSurface {
   explicit TrimmedSurface(TrimmedDefinition definition);
 
   [[nodiscard]] std::string name() const override { return def_.name; }
-  [[nodiscard]] SurfaceTruth truth() const override { return def_.truth; }
+  [[nodiscard]] verify::SurfaceTruth truth() const override { return def_.truth; }
   /// The base's closest point; when it falls in a hole, the nearest point of that hole's
   /// boundary circle (12 alternating projections onto the base and the sphere ∂B, then a
   /// tangent walk along the circle: at most 40 steps, until a step is < 1e-13).
