@@ -18,6 +18,11 @@ isopeel_library(reference SOURCES
 # OpenMesh 9's PropertyT<Vec3d>::push_back default-constructs an uninitialised VectorT, which
 # GCC 12 at -O1 (the asan preset) reports as maybe-uninitialized inside OpenMesh's headers.
 set_source_files_properties(src/surface_mesh.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+# GCC 12 at -O3 (release) reports a false -Wrestrict inside std::string's operator+ inlined into
+# compatibility.cpp's tet_text (GCC bugs 105329, 105651: a memcpy "may overlap" at impossible
+# offsets); the code is plain string concatenation.
+set_source_files_properties(src/compatibility.cpp PROPERTIES
+  COMPILE_OPTIONS $<$<AND:$<CXX_COMPILER_ID:GNU>,$<CONFIG:Release>>:-Wno-restrict>)
 target_link_libraries(isopeel_reference PUBLIC isopeel::verify PRIVATE CGAL::CGAL CGAL::TBB_support)
 
 if(ISOPEEL_BUILD_TESTS)
