@@ -15,6 +15,11 @@ isopeel_library(reference SOURCES
   src/canonical_sequence.cpp
   src/reconstruction.cpp
 )
+# GCC 12 at -O3 (release) reports a false -Wrestrict inside std::string's operator+ inlined into
+# compatibility.cpp's tet_text (GCC bugs 105329, 105651: a memcpy "may overlap" at impossible
+# offsets); the code is plain string concatenation.
+set_source_files_properties(src/compatibility.cpp PROPERTIES
+  COMPILE_OPTIONS $<$<AND:$<CXX_COMPILER_ID:GNU>,$<CONFIG:Release>>:-Wno-restrict>)
 target_link_libraries(isopeel_reference PUBLIC isopeel::verify PRIVATE CGAL::CGAL CGAL::TBB_support)
 
 if(ISOPEEL_BUILD_TESTS)
