@@ -19,10 +19,10 @@ jobs=$(nproc 2>/dev/null || echo 2)
 status=0
 
 # Project sources, listed by git (so build folders and others' scratch files are never read).
-mapfile -t sources < <(git ls-files -- '*.cpp' '*.hpp' | grep -E '^(verify|generators|reference|audit|cli|tests|property_tests|bench)/')
+mapfile -t sources < <(git ls-files -- '*.cpp' '*.hpp' | grep -E '^(core|verify|generators|reference|audit|cli|tests|property_tests|bench)/')
 
 echo "== cppcheck (${#sources[@]} files)"
-includes=(-I verify/include -I generators/include -I reference/include -I audit/include -I cli/src)
+includes=(-I core/include -I verify/include -I generators/include -I reference/include -I audit/include -I cli/src)
 if ! cppcheck --quiet --std=c++20 --language=c++ --enable=warning,performance,portability \
      --error-exitcode=1 --inline-suppr -j "$jobs" "${includes[@]}" \
      --library=googletest --library=.ci/cppcheck-macros.cfg \
