@@ -6,7 +6,6 @@
 #include <isopeel/core/errors.hpp>
 #include <isopeel/core/vector3.hpp>
 #include <isopeel/generators/nearest_neighbours.hpp>
-#include "vec3.hpp"
 #include <isopeel/verify/point_grid.hpp>
 
 namespace isopeel::generators {

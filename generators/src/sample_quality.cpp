@@ -7,9 +7,7 @@
 #include <isopeel/generators/nearest_neighbours.hpp>
 #include <isopeel/generators/reach.hpp>
 #include <isopeel/generators/sample_quality.hpp>
-#include <isopeel/core/errors.hpp>
 #include <isopeel/verify/alpha_rule.hpp>
-#include "vec3.hpp"
 #include <isopeel/verify/point_grid.hpp>
 
 namespace isopeel::generators {

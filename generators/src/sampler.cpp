@@ -2,7 +2,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "vec3.hpp"
 #include <isopeel/core/errors.hpp>
 #include <isopeel/core/vector3.hpp>
 #include <isopeel/generators/nearest_neighbours.hpp>

@@ -11,7 +11,6 @@
 
 #include <isopeel/core/errors.hpp>
 #include <isopeel/reference/peelable_complex.hpp>
-#include <isopeel/reference/simplicial_complex.hpp>
 #include <isopeel/verify/closure.hpp>
 
 namespace isopeel::reference {

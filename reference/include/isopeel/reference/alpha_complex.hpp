@@ -10,7 +10,6 @@
 #include <vector>
 
 #include <isopeel/reference/peelable_complex.hpp>
-#include <isopeel/reference/simplicial_complex.hpp>
 #include <isopeel/verify/alpha_rule.hpp>
 #include <isopeel/verify/complex.hpp>
 
