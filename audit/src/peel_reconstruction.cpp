@@ -1,7 +1,7 @@
 #include "peel_reconstruction.hpp"
-#include <isopeel/audit/peel_reconstruction.hpp>
 #include <utility>
 
+#include <isopeel/audit/peel_reconstruction.hpp>
 #include <isopeel/reference/reconstruction.hpp>
 
 namespace isopeel::audit {

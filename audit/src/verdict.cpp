@@ -1,5 +1,4 @@
 #include <isopeel/audit/verdict.hpp>
-
 #include <isopeel/core/errors.hpp>
 #include <isopeel/verify/expectation.hpp>
 

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <string>
 
-#include <isopeel/verify/closure.hpp>
 #include <isopeel/core/errors.hpp>
+#include <isopeel/verify/closure.hpp>
 
 namespace isopeel::verify {
 namespace {

@@ -6,8 +6,8 @@
 #include <string>
 
 #include <isopeel/core/errors.hpp>
-#include <isopeel/verify/point_grid.hpp>
 #include <isopeel/core/vector3.hpp>
+#include <isopeel/verify/point_grid.hpp>
 
 namespace isopeel::verify {
 

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include <isopeel/verify/closure.hpp>
 #include <isopeel/core/errors.hpp>
+#include <isopeel/verify/closure.hpp>
 
 namespace isopeel::verify {
 namespace {

@@ -10,8 +10,8 @@
 #include <gtest/gtest.h>
 
 #include <isopeel/core/errors.hpp>
-#include <isopeel/verify/point_grid.hpp>
 #include <isopeel/core/vector3.hpp>
+#include <isopeel/verify/point_grid.hpp>
 
 namespace isopeel::verify {
 namespace {

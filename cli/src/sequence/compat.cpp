@@ -5,10 +5,10 @@
 #include <sstream>
 #include <string>
 
+#include <isopeel/core/errors.hpp>
 #include <isopeel/reference/compatibility.hpp>
 #include <isopeel/reference/sequence_io.hpp>
 #include <isopeel/reference/sequence_validation.hpp>
-#include <isopeel/core/errors.hpp>
 #include <isopeel/verify/output_comparison.hpp>
 #include <isopeel/verify/topology.hpp>
 
@@ -63,7 +63,8 @@ int run_compat(const Arguments& args, const CLI::App& cmd) {
   if (r.witnesses.size() > 20) text << "  ... " << r.witnesses.size() - 20 << " more\n";
   j["witnesses"] = witnesses;
   if (va.valid() && vb.valid()) {
-    const auto o = verify::compare_outputs(va.result.alive_triangles(), vb.result.alive_triangles());
+    const auto o =
+        verify::compare_outputs(va.result.alive_triangles(), vb.result.alive_triangles());
     j["outputs"] = {{"relation", verify::to_string(o.relation)},
                     {"a", verify::to_json(o.a)},
                     {"b", verify::to_json(o.b)}};

@@ -4,10 +4,9 @@
 
 #include <string>
 
+#include <isopeel/audit/case_result.hpp>
 #include <isopeel/verify/surface_truth.hpp>
 #include <isopeel/verify/topology.hpp>
-
-#include <isopeel/audit/case_result.hpp>
 
 namespace isopeel::audit {
 
