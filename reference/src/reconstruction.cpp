@@ -5,6 +5,7 @@
 #include <chrono>
 #include <utility>
 
+#include <isopeel/core/hash.hpp>
 #include <isopeel/reference/reconstruction.hpp>
 #include <isopeel/reference/sequence_io.hpp>
 #include <isopeel/verify/topology.hpp>
