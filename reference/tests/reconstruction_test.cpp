@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <isopeel/core/hash.hpp>
 #include <isopeel/generators/catalog.hpp>
 #include <isopeel/generators/sampler.hpp>
 #include <isopeel/reference/reconstruction.hpp>
