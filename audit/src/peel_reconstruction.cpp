@@ -1,4 +1,3 @@
-#include "peel_reconstruction.hpp"
 #include <utility>
 
 #include <isopeel/audit/peel_reconstruction.hpp>

@@ -23,7 +23,6 @@
 #include <isopeel/reference/alpha_complex.hpp>
 #include <isopeel/reference/peel.hpp>
 #include <isopeel/reference/reconstruction.hpp>
-#include <isopeel/reference/surface_mesh.hpp>
 #include <isopeel/verify/surface_mesh.hpp>
 #include <isopeel/verify/surface_truth.hpp>
 #include <isopeel/verify/topology.hpp>
