@@ -41,6 +41,54 @@ std::string format_double(double x) {
   return out.str();
 }
 
+void print_header() {
+  std::cout << std::left << std::setw(22) << "surface" << std::setw(8) << "points" << std::setw(10)
+            << "alpha" << std::setw(11) << "in window" << std::setw(7) << "peels" << std::setw(7)
+            << "stuck" << std::setw(5) << "chi" << std::setw(10) << "boundary" << std::setw(11)
+            << "orientable"
+            << "verdict\n";
+}
+
+/// Samples the case's surface, reconstructs it with PEEL at the defaults (α = 6 × max NN,
+/// §5; top-down), writes the sample and the output into `dir`, prints the case's row and
+/// returns whether the output matches the surface's truth with no stuck tetrahedra.
+bool run_case(const DemoCase& c, std::uint64_t seed, const std::filesystem::path& dir) {
+  const auto surface = generators::make_surface(c.spec);
+  generators::SamplerOptions sampler;
+  sampler.n = c.points;
+  sampler.seed = seed;
+  const auto sample = generators::sample(*surface, sampler);
+  const auto quality = generators::measure_sample(*surface, sample.points);
+
+  const auto r = reference::reconstruct_with_peel(sample.points);
+  const reference::PeelResult& result = r.peel;
+  const verify::TopologyReport& report = r.oriented.report;
+  const auto mismatches = verify::compare_to_truth(report, surface->truth());
+  const bool match = mismatches.empty() && result.stuck.empty();
+
+  verify::write_points(dir / (c.label + ".xyz"), sample.points);
+  verify::write_mesh(dir / (c.label + ".off"), sample.points, r.oriented.complex);
+
+  std::cout << std::left << std::setw(22) << c.spec << std::setw(8) << sample.points.size()
+            << std::setw(10) << format_double(r.alpha) << std::setw(11)
+            << (quality.in_window ? "yes" : "no") << std::setw(7)
+            << result.top_down_peels + result.other_peels << std::setw(7) << result.stuck.size()
+            << std::setw(5) << report.euler_characteristic << std::setw(10) << report.boundary_loops
+            << std::setw(11) << (report.orientable ? "yes" : "no") << (match ? "match" : "MISMATCH")
+            << '\n';
+  for (const auto& m : mismatches) std::cout << "    " << verify::to_string(m) << '\n';
+  return match;
+}
+
+void print_footer(const std::string& output_dir) {
+  std::cout << "\nin window: whether the sample meets Theorem 3's hypothesis as measured "
+               "(6*eps*rho < alpha <= min(12*eps*rho, rho/2), see isopeel conditions);\n"
+               "verdict: PEEL's output has the surface's chi, boundary loops, orientability "
+               "and components, with no stuck tetrahedra.\n"
+            << "\nOutputs (points .xyz, PEEL's surfaces .off) written to " << output_dir
+            << "/\nCheck one yourself: isopeel verify " << output_dir << "/moebius.off\n";
+}
+
 }  // namespace
 
 void add_demo_command(CLI::App& app, CommandContext& context) {
@@ -57,47 +105,10 @@ void add_demo_command(CLI::App& app, CommandContext& context) {
     const std::vector<DemoCase> cases = {{"moebius", "moebius", 20000},
                                          {"sphere-3-holes", "sphere-holes:holes=3", 20000}};
     std::filesystem::create_directories(*output_dir);
-    std::cout << std::left << std::setw(22) << "surface" << std::setw(8) << "points"
-              << std::setw(10) << "alpha" << std::setw(11) << "in window" << std::setw(7) << "peels"
-              << std::setw(7) << "stuck" << std::setw(5) << "chi" << std::setw(10) << "boundary"
-              << std::setw(11) << "orientable"
-              << "verdict\n";
+    print_header();
     bool all_match = true;
-    for (const auto& c : cases) {
-      const auto surface = generators::make_surface(c.spec);
-      generators::SamplerOptions sampler;
-      sampler.n = c.points;
-      sampler.seed = *seed;
-      const auto sample = generators::sample(*surface, sampler);
-      const auto quality = generators::measure_sample(*surface, sample.points);
-
-      // PEEL at the defaults: α = 6 × max NN (§5), top-down.
-      const auto r = reference::reconstruct_with_peel(sample.points);
-      const reference::PeelResult& result = r.peel;
-      const verify::TopologyReport& report = r.oriented.report;
-      const auto mismatches = verify::compare_to_truth(report, surface->truth());
-      const bool match = mismatches.empty() && result.stuck.empty();
-      all_match = all_match && match;
-
-      const auto dir = std::filesystem::path(*output_dir);
-      verify::write_points(dir / (c.label + ".xyz"), sample.points);
-      verify::write_mesh(dir / (c.label + ".off"), sample.points, r.oriented.complex);
-
-      std::cout << std::left << std::setw(22) << c.spec << std::setw(8) << sample.points.size()
-                << std::setw(10) << format_double(r.alpha) << std::setw(11)
-                << (quality.in_window ? "yes" : "no") << std::setw(7)
-                << result.top_down_peels + result.other_peels << std::setw(7) << result.stuck.size()
-                << std::setw(5) << report.euler_characteristic << std::setw(10)
-                << report.boundary_loops << std::setw(11) << (report.orientable ? "yes" : "no")
-                << (match ? "match" : "MISMATCH") << '\n';
-      for (const auto& m : mismatches) std::cout << "    " << verify::to_string(m) << '\n';
-    }
-    std::cout << "\nin window: whether the sample meets Theorem 3's hypothesis as measured "
-                 "(6*eps*rho < alpha <= min(12*eps*rho, rho/2), see isopeel conditions);\n"
-                 "verdict: PEEL's output has the surface's chi, boundary loops, orientability "
-                 "and components, with no stuck tetrahedra.\n"
-              << "\nOutputs (points .xyz, PEEL's surfaces .off) written to " << *output_dir
-              << "/\nCheck one yourself: isopeel verify " << *output_dir << "/moebius.off\n";
+    for (const auto& c : cases) all_match = run_case(c, *seed, *output_dir) && all_match;
+    print_footer(*output_dir);
     context.exit_status = all_match ? kExitOk : kExitCheckFailed;
   });
 }

@@ -8,6 +8,7 @@
 #include <numeric>
 #include <string>
 #include <tuple>
+#include <utility>
 
 #include <isopeel/core/errors.hpp>
 #include <isopeel/verify/classification.hpp>
@@ -207,6 +208,12 @@ class Analysis {
     incidences_[v] = tally.incidences_up;
   }
 
+  /// The edge of face `t` opposite its vertex `v`, in t's cyclic order after v.
+  static std::pair<VertexId, VertexId> link_edge(const Triangle& t, VertexId v) {
+    const int p = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+    return {t[(p + 1) % 3], t[(p + 2) % 3]};
+  }
+
   /// The link of v (an edge w1w2 per kept face v w1 w2) into link_ and star_, and the faces
   /// whose smallest vertex is v, among which duplicates are decided now: every other face of
   /// v's star has a smaller smallest vertex and was decided earlier. Returns whether any
@@ -218,10 +225,7 @@ class Analysis {
     for (std::uint32_t c = begin; c < end; ++c) {
       const std::uint32_t f = corners_[c];
       if (status_[f] != FaceStatus::Kept) continue;
-      const Triangle& t = tris_[f];
-      const int p = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
-      const VertexId w1 = t[(p + 1) % 3];
-      const VertexId w2 = t[(p + 2) % 3];
+      const auto [w1, w2] = link_edge(tris_[f], v);
       if (w1 > v && w2 > v) star_keys_.push_back({std::min(w1, w2), std::max(w1, w2), f});
       add_to_link(f, w1, w2);
     }
@@ -231,9 +235,8 @@ class Analysis {
       for (std::uint32_t c = begin; c < end; ++c) {
         const std::uint32_t f = corners_[c];
         if (status_[f] != FaceStatus::Kept) continue;
-        const Triangle& t = tris_[f];
-        const int p = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
-        add_to_link(f, t[(p + 1) % 3], t[(p + 2) % 3]);
+        const auto [w1, w2] = link_edge(tris_[f], v);
+        add_to_link(f, w1, w2);
       }
     }
     return !star_.empty();
