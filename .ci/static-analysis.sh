@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Static analysis for CI (issue 8), called by `./run.sh test` after ctest when CI=true:
+# Static analysis for CI, called by `./run.sh test` after ctest when CI=true:
 #  1. cppcheck over every project source (warning, performance, portability; findings fail).
 #     Suppressions only inline (// cppcheck-suppress <id>) with a comment saying why.
 #  2. clang-tidy (the repo's .clang-tidy, WarningsAsErrors '*') over the C++ files changed

@@ -45,7 +45,7 @@ add_test(NAME InstallConsumer
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
 set_tests_properties(InstallConsumer PROPERTIES LABELS install TIMEOUT 600 RUN_SERIAL TRUE)
 
-# Robustness (issue 8): every file-reading subcommand on the corpus of tests/robustness/
+# Robustness: every file-reading subcommand on the corpus of tests/robustness/
 # (cases.tsv), audit with malformed reconstructor output, SIGKILL during an atomic write.
 isopeel_gtest(robustness_tests LABELS robustness SOURCES
   cli_runner.cpp

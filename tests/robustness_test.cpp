@@ -1,4 +1,4 @@
-/// Robustness of the whole program (issue 8): every subcommand that reads files is run, as a
+/// Robustness of the whole program: every subcommand that reads files is run, as a
 /// user runs it, on the bad and degenerate inputs of tests/robustness/inputs/, each with the
 /// outcome stated in tests/robustness/cases.tsv (see tests/robustness/README.md). The expected
 /// messages and values there were derived by hand from each file's bytes and the readers'
@@ -198,7 +198,7 @@ INSTANTIATE_TEST_SUITE_P(Cases, Corpus, ::testing::ValuesIn(all_cases()), [](con
   return name;
 });
 
-// The manifest and the folder agree, and the corpus is as wide as issue 8 asks: ≥ 40 bad or
+// The manifest and the folder agree, and the corpus is as wide as documented: ≥ 40 bad or
 // degenerate inputs, every file used, every file-reading subcommand exercised.
 TEST(CorpusManifest, CoversEveryInputAndSubcommand) {
   std::set<std::string> used;

@@ -101,7 +101,7 @@ TEST(Catalog, BadParametersAreInputErrors) {
   EXPECT_THROW((void)make_surface("klein-minus-disk:hole=4"), InputError);
 }
 
-// Issue 4's surface: 2 crosscaps (k = 2 − χ − b = 2 − (−1) − 1), verify's name for it.
+// The Klein bottle minus a disk: 2 crosscaps (k = 2 − χ − b = 2 − (−1) − 1), verify's name for it.
 TEST(Catalog, KleinMinusDiskTruth) {
   const verify::SurfaceTruth truth = make_surface("klein-minus-disk")->truth();
   EXPECT_FALSE(truth.orientable);

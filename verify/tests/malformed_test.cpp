@@ -104,10 +104,11 @@ TEST(MalformedCorpus, EveryFileIsACase) {
   EXPECT_GE(std::size(kCases), 15u);
 }
 
-// Valid but degenerate (issue 3: "degenerate faces (repeated index) and duplicate faces are
-// reported and then left out of the complex"). verify/tests/data/degenerate/off_repeated_vertex.off
-// is a triangle (0 1 1) on 3 vertices: read as is, then counted once and left out, so the
-// complex is empty and every vertex is unreferenced (3, by construction).
+// Valid but degenerate (the specification: "degenerate faces (repeated index) and duplicate faces
+// are reported and then left out of the complex").
+// verify/tests/data/degenerate/off_repeated_vertex.off is a triangle (0 1 1) on 3 vertices: read as
+// is, then counted once and left out, so the complex is empty and every vertex is unreferenced (3,
+// by construction).
 TEST(DegenerateFaces, RepeatedIndexIsReadThenLeftOutAndCounted) {
   const auto path =
       std::filesystem::path(ISOPEEL_IO_TEST_DATA) / "degenerate" / "off_repeated_vertex.off";
