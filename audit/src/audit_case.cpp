@@ -1,11 +1,9 @@
-#include <fstream>
-#include <iterator>
-
 #include <nlohmann/json.hpp>
 
 #include <isopeel/audit/audit_case.hpp>
 #include <isopeel/audit/point_counts.hpp>
 #include <isopeel/core/errors.hpp>
+#include <isopeel/core/text_file.hpp>
 
 namespace isopeel::audit {
 
@@ -78,9 +76,7 @@ std::vector<std::string> split_surface_list(const std::string& text) {
 }
 
 std::vector<Recipe> read_recipes(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open the recipe file");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = read_text_file(path, "the recipe file");
   const auto json = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
   const auto fail = [&](const std::string& why) -> std::vector<Recipe> {
     throw InputError(path.string() + ": " + why);
@@ -117,7 +113,9 @@ std::vector<Recipe> read_recipes(const std::filesystem::path& path) {
           return fail(where + "\"seed\" must be an unsigned integer");
         r.seed = value.get<std::uint64_t>();
       } else {
-        return fail(where + "unknown key \"" + key + "\" (expected surface, n, sampler, seed)");
+        std::string why = where + "unknown key \"";
+        why.append(key).append("\" (expected surface, n, sampler, seed)");
+        return fail(why);
       }
     }
     if (r.surface.empty()) return fail(where + "missing \"surface\"");

@@ -45,7 +45,7 @@ class ExternalReconstructor final : public Reconstructor {
     RunOutput out;
     const auto process = run_process(instantiate(templ_, input, output), limits, log);
     out.seconds = process.seconds;
-    const auto with_log = [&](std::string what) {
+    const auto with_log = [&](const std::string& what) {
       const auto line = last_log_line(log);
       return line.empty() ? what : what + ": " + line;
     };

@@ -1,7 +1,6 @@
 #include <algorithm>
 #include <fstream>
 #include <iomanip>
-#include <iterator>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -12,6 +11,7 @@
 #include <isopeel/audit/report.hpp>
 #include <isopeel/core/atomic_file.hpp>
 #include <isopeel/core/errors.hpp>
+#include <isopeel/core/text_file.hpp>
 
 namespace isopeel::audit {
 
@@ -310,9 +310,7 @@ std::vector<CaseResult> read_previous_results(const std::filesystem::path& folde
   const auto path = folder / "audit.json";
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return {};
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open the previous audit");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = read_text_file(path, "the previous audit");
   const auto j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded() || !j.is_object()) throw InputError(path.string() + ": not valid JSON");
   if (j.value("format", std::string()) != kFormat || j.value("version", 0) != kVersion) {
