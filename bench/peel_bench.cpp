@@ -232,7 +232,7 @@ int main(int argc, char** argv) {
       isopeel::verify::write_points(input, points);
     }
     std::vector<Measure> peel_runs, delaunay_runs, afsr_runs;
-    for (unsigned long r = 0; r < repeat; ++r) {
+    for (unsigned long pass = 0; pass < repeat; ++pass) {
       peel_runs.push_back(in_child([&](Measure& m) {
         const auto t0 = Clock::now();
         auto t = Clock::now();

@@ -18,7 +18,7 @@ std::string slurp(const fs::path& p) {
 }
 
 fs::path fresh_folder(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / ("isopeel-atomic-" + name);
+  auto dir = fs::temp_directory_path() / ("isopeel-atomic-" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

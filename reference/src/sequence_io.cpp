@@ -44,10 +44,16 @@ void check_keys(const Json& object, const std::set<std::string>& allowed,
                 const std::set<std::string>& required, const std::string& source,
                 const std::string& where) {
   for (const auto& item : object.items()) {
-    if (allowed.count(item.key()) == 0) fail(source, where + "unknown key \"" + item.key() + "\"");
+    if (allowed.count(item.key()) == 0) {
+      std::string why = where + "unknown key \"";
+      fail(source, why.append(item.key()).append("\""));
+    }
   }
   for (const auto& key : required) {
-    if (!object.contains(key)) fail(source, where + "missing key \"" + key + "\"");
+    if (!object.contains(key)) {
+      std::string why = where + "missing key \"";
+      fail(source, why.append(key).append("\""));
+    }
   }
 }
 

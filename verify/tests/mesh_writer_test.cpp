@@ -52,6 +52,7 @@ TEST(MeshWriter, EveryDoubleRoundTrips) {
   std::mt19937_64 random(20240611);
   std::uniform_real_distribution<double> uniform(-1e3, 1e3);
   std::vector<Point3> positions;
+  positions.reserve(203);
   for (int i = 0; i < 200; ++i)
     positions.push_back({uniform(random), uniform(random), uniform(random)});
   positions.push_back({0.1, 1.0 / 3.0, -2.0 / 3.0});

@@ -23,6 +23,7 @@ std::vector<Point3> scattered_points() {
   std::mt19937_64 engine(16);
   std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
   std::vector<Point3> points;
+  points.reserve(502);
   for (int i = 0; i < 500; ++i) {
     points.push_back({coordinate(engine), coordinate(engine), 0.05 * coordinate(engine)});
   }

@@ -130,7 +130,9 @@ TEST(Topology, BandsWithHalfTwists) {
     const int m = 2, n = 9;
     const auto k = band(m, n, h);
     const auto r = topology(k);
-    expect_counts(r, {(m + 1) * n, (2 * m + 1) * n + m * n, 2 * m * n, 2 * n, h % 2 == 1 ? 1 : 2});
+    const long lm = m, ln = n;
+    expect_counts(
+        r, {(lm + 1) * ln, (2 * lm + 1) * ln + lm * ln, 2 * lm * ln, 2 * ln, h % 2 == 1 ? 1 : 2});
     EXPECT_EQ(r.orientable, h % 2 == 0);
     EXPECT_EQ(r.classification, h % 2 == 1 ? "Möbius band" : "annulus");
     EXPECT_EQ(orientable_by_double_cover(k), h % 2 == 0);
