@@ -10,22 +10,17 @@
 #include <isopeel/core/errors.hpp>
 #include <isopeel/reference/compatibility.hpp>
 
+#include "figure_one.hpp"
+
 namespace isopeel::reference {
 namespace {
 
-// Figure 1 of the paper, rebuilt by hand: tets σ = abcd and τ = bcde share the triangle bcd
-// (a..e = 0..4). e2 = ab and e4 = ac are edges of σ only (they share a), e1 = bc and
-// e3 = de are opposite edges of τ. Sequences: {e2, e1} peels σ at e2 then τ at e1;
+// Figure 1 (figure_one.hpp). Sequences: {e2, e1} peels σ at e2 then τ at e1;
 // {e3, e2} peels τ at e3 then σ at e2; {e4, e1} peels σ at e4 then τ at e1. By the
 // definition: {e2,e1} and {e3,e2} agree on σ (e2) and use vertex-disjoint edges on τ
 // (e1, e3): compatible. {e4,e1} peels σ at e4, which shares a with e2: compatible with
 // neither.
-constexpr Tetrahedron kSigma{0, 1, 2, 3};
-constexpr Tetrahedron kTau{1, 2, 3, 4};
-constexpr Edge kE1{1, 2};
-constexpr Edge kE2{0, 1};
-constexpr Edge kE3{3, 4};
-constexpr Edge kE4{0, 2};
+using namespace figure_one;
 
 PeelSequence sequence(std::vector<PeelStep> steps) {
   PeelSequence s;

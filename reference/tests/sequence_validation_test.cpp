@@ -12,17 +12,12 @@
 #include <isopeel/reference/sequence_validation.hpp>
 #include <isopeel/verify/output_comparison.hpp>
 
+#include "figure_one.hpp"
+
 namespace isopeel::reference {
 namespace {
 
-// Figure 1 (as in compatibility_test.cpp): σ = abcd, τ = bcde sharing bcd, a..e = 0..4;
-// e2 = ab, e4 = ac (edges of σ only), e1 = bc, e3 = de (opposite edges of τ).
-constexpr Tetrahedron kSigma{0, 1, 2, 3};
-constexpr Tetrahedron kTau{1, 2, 3, 4};
-constexpr Edge kE1{1, 2};
-constexpr Edge kE2{0, 1};
-constexpr Edge kE3{3, 4};
-constexpr Edge kE4{0, 2};
+using namespace figure_one;  // Figure 1 of the paper (figure_one.hpp)
 
 PeelableComplex figure_one() {
   return PeelableComplex::of_tetrahedra(5, {kSigma, kTau});
