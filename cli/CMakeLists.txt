@@ -18,6 +18,7 @@ add_executable(isopeel
   src/sequence/classify.cpp
   src/sequence/canonical.cpp
   src/conditions_command.cpp
+  src/reference_option.cpp
 )
 isopeel_target_defaults(isopeel)
 target_compile_definitions(isopeel PRIVATE ISOPEEL_VERSION="${PROJECT_VERSION}")

@@ -26,14 +26,21 @@ isopeel_library(verify SOURCES
   src/io/stl_reader.cpp
   src/mesh_writer.cpp
   src/point_io.cpp
+  src/triangle_index.cpp
+  src/mesh_surface.cpp
+  src/boundary_loops.cpp
+  src/surface_distance.cpp
+  src/isotopy_certificate.cpp
+  src/reference_comparison.cpp
 )
 # OpenMesh 9's PropertyT<Vec3d>::push_back default-constructs an uninitialised VectorT, which
 # GCC 12 at -O1 (the asan preset) reports as maybe-uninitialized inside OpenMesh's headers.
 set_source_files_properties(src/surface_mesh.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 # Private headers of the readers and writers (src/io/*.hpp, src/coincident_vertices.hpp).
 target_include_directories(isopeel_verify PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+find_package(Threads REQUIRED)
 target_link_libraries(isopeel_verify PUBLIC isopeel::core OpenMeshCore Boost::headers
-                                            nlohmann_json::nlohmann_json)
+                                            nlohmann_json::nlohmann_json Threads::Threads)
 
 if(ISOPEEL_BUILD_TESTS)
   isopeel_gtest(verify_tests LABELS verify SOURCES

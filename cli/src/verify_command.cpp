@@ -15,10 +15,12 @@
 #include <isopeel/verify/expectation.hpp>
 #include <isopeel/verify/mesh_reader.hpp>
 #include <isopeel/verify/polygon_mesh.hpp>
+#include <isopeel/verify/reference_comparison.hpp>
 #include <isopeel/verify/topology.hpp>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "reference_option.hpp"
 
 namespace isopeel::cli {
 namespace {
@@ -29,10 +31,16 @@ struct VerifyArguments {
   std::string expect_file;
   bool json = false;
   bool merge_coincident = false;
+  std::string against;
+  std::optional<double> reach;
+  std::optional<double> collar;
 };
 
-/// The full report of one file: topology plus the reader's counts.
-nlohmann::json report_of(const std::string& file, bool merge_coincident) {
+/// The full report of one file: topology plus the reader's counts, and with a reference
+/// surface the distances and the isotopy certificate.
+nlohmann::json report_of(const std::string& file, bool merge_coincident,
+                         const verify::ReferenceSurface* reference,
+                         const verify::IsotopyCertificateOptions& options) {
   const verify::PolygonMesh mesh = verify::read_polygon_mesh(file);
   const verify::TriangulatedMesh triangulated = verify::to_triangle_complex(mesh, merge_coincident);
   nlohmann::json j = verify::to_json(verify::topology(triangulated.complex));
@@ -44,7 +52,32 @@ nlohmann::json report_of(const std::string& file, bool merge_coincident) {
   // file face, not per fan triangle); topology() adds any degenerate triangle it still sees.
   j["degenerate_faces"] =
       j["degenerate_faces"].get<long>() + static_cast<long>(triangulated.degenerate_faces);
+  if (reference != nullptr) {
+    verify::add_to_json(j, verify::compare_to_reference(triangulated, *reference, options));
+  }
   return j;
+}
+
+std::string interval_text(const nlohmann::json& bound) {
+  return "[" + bound["lower"].dump() + ", " + bound["upper"].dump() +
+         "] (upper = " + bound["upper_over_reach"].dump() + " rho)";
+}
+
+void print_reference_comparison(std::ostream& out, const nlohmann::json& r) {
+  if (!r.contains("isotopy_certificate")) return;
+  out << "  " << std::left << std::setw(24) << "hausdorff_to_reference"
+      << interval_text(r["hausdorff_to_reference"]) << '\n';
+  out << "  " << std::left << std::setw(24) << "hausdorff_from_reference"
+      << interval_text(r["hausdorff_from_reference"]) << '\n';
+  const auto& details = r["isotopy_certificate_details"];
+  out << "  " << std::left << std::setw(24) << "isotopy_certificate"
+      << r["isotopy_certificate"].get<std::string>();
+  if (!r["isotopy_failure"].get<std::string>().empty()) {
+    out << ": " << r["isotopy_failure"].get<std::string>();
+  } else if (!details["reach_proven"].get<bool>()) {
+    out << " (conditional: the reach " << details["reach"].dump() << " is not proven)";
+  }
+  out << '\n';
 }
 
 std::string text_of(const nlohmann::json& value) {
@@ -80,13 +113,24 @@ int run_verify(const VerifyArguments& args) {
     // Unknown keys are bad usage: reject them before reading any file.
     nlohmann::json keys_only = verify::to_json(verify::TopologyReport{});
     keys_only["file"] = "";
+    if (!args.against.empty()) {
+      for (const std::string& key : verify::reference_comparison_keys()) keys_only[key] = nullptr;
+    }
     (void)verify::compare_to_expectation(keys_only, *expected);
   }
+  if (args.against.empty() && (args.reach || args.collar)) {
+    throw InputError("--reach and --collar need --against");
+  }
+  if (args.collar && !(*args.collar > 0.0)) throw InputError("--collar must be positive");
+  const std::unique_ptr<const verify::ReferenceSurface> reference =
+      args.against.empty() ? nullptr : load_reference_surface(args.against, args.reach);
+  verify::IsotopyCertificateOptions options;
+  options.collar_width = args.collar;
   int status = kExitOk;
   for (const std::string& file : args.files) {
     nlohmann::json report;
     try {
-      report = report_of(file, args.merge_coincident);
+      report = report_of(file, args.merge_coincident, reference.get(), options);
     } catch (const InputError& e) {
       std::cout.flush();
       std::cerr << "isopeel: " << e.what() << '\n';
@@ -105,6 +149,7 @@ int run_verify(const VerifyArguments& args) {
       continue;
     }
     print_table(std::cout, report);
+    print_reference_comparison(std::cout, report);
     if (expected) {
       if (mismatches.empty()) std::cout << "  expectation: met\n";
       for (const auto& m : mismatches) {
@@ -138,6 +183,16 @@ void add_verify_command(CLI::App& app, CommandContext& context) {
                 "counts (with --expect also \"expectation_met\" and \"mismatches\")");
   cmd->add_flag("--merge-coincident", args->merge_coincident,
                 "merge vertex records with exactly equal coordinates before the analysis");
+  cmd->add_option("--against", args->against,
+                  "a reference surface: a catalogue spec (e.g. band:twists=3) or a triangle mesh "
+                  "file; adds both Hausdorff bounds and the isotopy certificate "
+                  "(docs/isotopy.md)");
+  cmd->add_option("--reach", args->reach,
+                  "the reach of the surface a reference mesh approximates (default: a "
+                  "documented estimate, marked unproven)");
+  cmd->add_option("--collar", args->collar,
+                  "width of the collar of the reference's boundary that the mesh's boundary "
+                  "must project into (default: min(reach/4, 2 x the longest boundary edge))");
   cmd->callback([args, &context] { context.exit_status = run_verify(*args); });
 }
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include <isopeel/verify/complex.hpp>
+#include <isopeel/verify/reference_surface.hpp>
 #include <isopeel/verify/surface_truth.hpp>
 #include <isopeel/verify/triangle_mesh.hpp>
 
@@ -32,24 +33,19 @@ struct SurfacePoint {
   Point3 normal{};
 };
 
-/// Result of a closest-point query.
-struct ClosestPoint {
-  Point3 point{};            ///< the foot point on Σ
-  Point3 normal{};           ///< unit normal of Σ at `point`
-  double distance = 0.0;     ///< |query − point|
-  bool on_boundary = false;  ///< `point` lies on ∂Σ (the projection was clamped there)
-};
+/// Result of a closest-point query: verify's SurfaceFoot (the foot, its unit normal, the
+/// distance, whether the projection was clamped at ∂Σ).
+using ClosestPoint = verify::SurfaceFoot;
 
 /// The random engine of every generator: std::mt19937_64, whose output is fixed by the C++
 /// standard. Distributions are our own (random.hpp), never std:: distributions.
 using Engine = std::mt19937_64;
 
-/// A known surface. Implementations are immutable after construction, so one surface may be
-/// queried from several threads.
-class Surface {
+/// A known surface: a verify::ReferenceSurface (what the checkers query) that also knows its
+/// spec, its truth, how to draw points from it and its bounding box. Implementations are
+/// immutable after construction, so one surface may be queried from several threads.
+class Surface : public verify::ReferenceSurface {
  public:
-  virtual ~Surface() = default;
-
   /// Canonical spec with all parameters, e.g. "band:twists=3,radius=1,width=0.3";
   /// make_surface(name()) rebuilds the same surface.
   [[nodiscard]] virtual std::string name() const = 0;
@@ -64,24 +60,24 @@ class Surface {
   /// a good local answer. Complexity: O(1) expected: a grid lookup, then a bounded number of
   /// steps (charts: ≤ 100 Levenberg-Marquardt + ≤ 8 Gauss-Newton steps, ChartSolverTolerances;
   /// implicit surfaces: ≤ 60 tangent steps of ≤ 8 Newton steps each).
-  [[nodiscard]] virtual ClosestPoint closest_point(const Point3& query) const = 0;
+  [[nodiscard]] ClosestPoint closest_point(const Point3& query) const override = 0;
 
   /// Area of Σ (per surface: composite Gauss-Legendre quadrature of the exact area element,
   /// a closed form, or the area of a very fine reference mesh; docs/surfaces.md says which).
-  [[nodiscard]] virtual double area() const = 0;
+  [[nodiscard]] double area() const override = 0;
 
   /// A lower bound of ρ = inf over Σ of lfs (paper §2.1), derived per surface in
   /// docs/surfaces.md. When reach_bound_is_proven() is false the value is a conservative
   /// numerical value (half the estimate_reach value), not a proof.
-  [[nodiscard]] virtual double reach_lower_bound() const = 0;
-  [[nodiscard]] virtual bool reach_bound_is_proven() const = 0;
+  [[nodiscard]] double reach_lower_bound() const override = 0;
+  [[nodiscard]] bool reach_bound_is_proven() const override = 0;
 
   /// A fine triangulation of Σ with about `resolution` vertices along the longest parameter
   /// direction (the exact count depends on the surface): vertices on Σ, seams identified
   /// exactly (no duplicated seam vertices), so that verify::topology(complex) has the
   /// topology of truth(). \pre resolution ≥ 8.
   /// Complexity: O(resolution²) (O(resolution³) for implicit surfaces).
-  [[nodiscard]] virtual verify::TriangleMesh reference_mesh(std::size_t resolution) const = 0;
+  [[nodiscard]] verify::TriangleMesh reference_mesh(std::size_t resolution) const override = 0;
 
   /// One point drawn from the area measure of Σ (i.i.d. uniform by area, up to the
   /// documented approximation of implicit and mesh-defined surfaces).

@@ -1,0 +1,31 @@
+/// \file reference_option.cpp
+/// A file is a reference mesh, anything else a catalogue spec.
+
+#include "reference_option.hpp"
+#include <filesystem>
+
+#include <isopeel/core/errors.hpp>
+#include <isopeel/generators/catalog.hpp>
+#include <isopeel/verify/mesh_reader.hpp>
+#include <isopeel/verify/mesh_surface.hpp>
+#include <isopeel/verify/polygon_mesh.hpp>
+
+namespace isopeel::cli {
+
+std::unique_ptr<const verify::ReferenceSurface> load_reference_surface(
+    const std::string& spec_or_file, std::optional<double> reach) {
+  std::error_code error;
+  if (std::filesystem::is_regular_file(spec_or_file, error)) {
+    verify::TriangulatedMesh mesh =
+        verify::to_triangle_complex(verify::read_polygon_mesh(spec_or_file), true);
+    return std::make_unique<verify::MeshSurface>(static_cast<verify::TriangleMesh>(mesh), reach,
+                                                 spec_or_file);
+  }
+  if (reach) {
+    throw InputError("--reach applies to a reference mesh; " + spec_or_file +
+                     " is a catalogue surface (or a file that does not exist)");
+  }
+  return generators::make_surface(spec_or_file);
+}
+
+}  // namespace isopeel::cli

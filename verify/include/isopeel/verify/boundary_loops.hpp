@@ -1,0 +1,26 @@
+#pragma once
+/// \file boundary_loops.hpp
+/// The boundary edges of a triangle complex traced into loops of vertices.
+
+#include <vector>
+
+#include <isopeel/verify/complex.hpp>
+
+namespace isopeel::verify {
+
+/// One connected component of the graph of boundary edges (edges in exactly one triangle).
+struct BoundaryLoop {
+  /// Simple: every vertex of the component has exactly two boundary edges, so the component
+  /// is one cycle; `vertices` then runs along it, starting at its smallest vertex id and
+  /// continuing to the smaller of that vertex's two neighbours.
+  bool simple = false;
+  /// The cycle's vertices in order (simple), else the component's vertices ascending.
+  std::vector<VertexId> vertices;
+};
+
+/// The boundary loops of `complex`, ordered by their smallest vertex id (so the order does
+/// not depend on the order of the faces). Degenerate faces (a repeated index) are ignored.
+/// Complexity: O(F log F).
+[[nodiscard]] std::vector<BoundaryLoop> boundary_loops(const TriangleComplex& complex);
+
+}  // namespace isopeel::verify

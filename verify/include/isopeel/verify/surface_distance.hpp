@@ -1,0 +1,73 @@
+#pragma once
+/// \file surface_distance.hpp
+/// The two one-sided Hausdorff distances between a triangle mesh M and a reference surface Σ,
+/// each as a certified interval [lower, upper].
+
+#include <cstddef>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <isopeel/verify/reference_surface.hpp>
+#include <isopeel/verify/triangle_mesh.hpp>
+
+namespace isopeel::verify {
+
+/// sup over a set of a distance, bracketed: lower ≤ sup ≤ upper.
+struct DistanceBound {
+  double lower = 0.0;           ///< attained: the largest distance of a point actually evaluated
+  double upper = 0.0;           ///< proven (under the stated assumptions of the function)
+  std::size_t evaluations = 0;  ///< closest-point queries made
+};
+
+/// The distances of M's vertices to Σ (|v − π(v)| with π(v) Σ's answer), the first step of
+/// every bound below. Parallel over the hardware threads; O(V) queries.
+[[nodiscard]] std::vector<SurfaceFoot> vertex_feet(const TriangleMesh& mesh,
+                                                   const ReferenceSurface& surface);
+
+/// Options of distance_to_surface (and of the certificate's normal refinement).
+struct DistanceToSurfaceOptions {
+  /// Extra closest-point queries a refinement may spend: this many per triangle...
+  double refinement_per_triangle = 2.0;
+  /// ...but at least this many, so that small meshes are refined to a tight bound.
+  std::size_t minimum_refinement = 200000;
+  /// Stop refining once upper ≤ lower · (1 + relative_gap).
+  double relative_gap = 0.1;
+};
+
+/// The closest-point queries a refinement of a mesh of `triangles` triangles may spend:
+/// max(minimum_refinement, refinement_per_triangle × triangles).
+[[nodiscard]] std::size_t refinement_budget(const DistanceToSurfaceOptions& options,
+                                            std::size_t triangles);
+
+/// sup over p ∈ M of d(p, Σ). Each foot Σ returns is a point of Σ, so |p − π(p)| ≥ d(p, Σ).
+/// Since d(·, Σ) is 1-Lipschitz, on a triangle T with corners v_i,
+///   sup_T d(·, Σ) ≤ max_i |v_i − π(v_i)| + r(T),
+/// r(T) ≤ ℓ(T)/√3 the covering radius of T by its corners (ℓ the longest edge: the
+/// circumradius of an acute triangle is ℓ/(2 sin A) with A ≥ π/3 the largest angle; an
+/// obtuse one is covered by the disks of radius ℓ/2). Triangles whose bound is the largest
+/// are split in four at their edge midpoints (best first, a priority queue) until the gap
+/// closes or the budget is spent; `upper` is the largest remaining bound, `lower` the largest
+/// evaluated distance. Certified up to the accuracy of Σ's closest points (a foot that is
+/// not the global one only raises `lower`). \pre feet = vertex_feet(mesh, surface).
+/// Complexity: O(F log F + budget · F · query).
+[[nodiscard]] DistanceBound distance_to_surface(const TriangleMesh& mesh,
+                                                const ReferenceSurface& surface,
+                                                const std::vector<SurfaceFoot>& feet,
+                                                const DistanceToSurfaceOptions& options = {});
+
+/// sup over x ∈ Σ of d(x, M). The net is Σ's reference_mesh(net_resolution): its vertices lie
+/// on Σ, so the largest of their exact distances to M (TriangleIndex) is `lower`; every
+/// x ∈ Σ lies within δ = h + max_T ℓ(T)/√3 of a net vertex, h the distance from Σ to the net
+/// mesh, so upper = lower + δ. h is 0 when Σ is a mesh (MeshSurface); for a smooth Σ it is
+/// bounded by distance_to_surface(net mesh, Σ).upper, valid when π maps the net mesh onto Σ
+/// (true of the catalogue meshes by construction: docs/isotopy.md). \pre M has a triangle.
+/// Complexity: O(F log F + N log F) for N net vertices.
+[[nodiscard]] DistanceBound distance_from_surface(const ReferenceSurface& surface,
+                                                  const TriangleMesh& mesh,
+                                                  std::size_t net_resolution);
+
+/// {"lower", "upper", "evaluations"}.
+[[nodiscard]] nlohmann::json to_json(const DistanceBound& bound);
+
+}  // namespace isopeel::verify

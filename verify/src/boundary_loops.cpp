@@ -1,0 +1,80 @@
+/// \file boundary_loops.cpp
+/// Boundary edges by sorting the 3F edge records, then a walk per component.
+
+#include <algorithm>
+#include <utility>
+
+#include <isopeel/verify/boundary_loops.hpp>
+
+#include "union_find.hpp"
+
+namespace isopeel::verify {
+namespace {
+
+using EdgeKey = std::pair<VertexId, VertexId>;
+
+std::vector<EdgeKey> single_edges(const TriangleComplex& complex) {
+  std::vector<EdgeKey> edges;
+  edges.reserve(3 * complex.triangles.size());
+  for (const Triangle& t : complex.triangles) {
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
+    for (int i = 0; i < 3; ++i) edges.push_back(std::minmax(t[i], t[(i + 1) % 3]));
+  }
+  std::sort(edges.begin(), edges.end());
+  std::vector<EdgeKey> single;
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i + 1;
+    while (j < edges.size() && edges[j] == edges[i]) ++j;
+    if (j - i == 1) single.push_back(edges[i]);
+    i = j;
+  }
+  return single;
+}
+
+/// Walks the cycle through `start` along the neighbour lists (each of size two).
+std::vector<VertexId> walk(VertexId start, const std::vector<std::vector<VertexId>>& next) {
+  std::vector<VertexId> cycle{start};
+  VertexId previous = start;
+  VertexId current = std::min(next[start][0], next[start][1]);
+  while (current != start) {
+    cycle.push_back(current);
+    const auto& n = next[current];
+    const VertexId following = n[0] == previous ? n[1] : n[0];
+    previous = current;
+    current = following;
+  }
+  return cycle;
+}
+
+}  // namespace
+
+std::vector<BoundaryLoop> boundary_loops(const TriangleComplex& complex) {
+  const std::vector<EdgeKey> edges = single_edges(complex);
+  std::vector<std::vector<VertexId>> next(complex.vertex_count);
+  detail::UnionFind components(complex.vertex_count);
+  for (const auto& [a, b] : edges) {
+    next[a].push_back(b);
+    next[b].push_back(a);
+    components.unite(a, b);
+  }
+  // Components in order of their smallest vertex: the first vertex met of each.
+  std::vector<BoundaryLoop> loops;
+  std::vector<long> loop_of(complex.vertex_count, -1);
+  for (VertexId v = 0; v < complex.vertex_count; ++v) {
+    if (next[v].empty()) continue;
+    const auto root = components.find(v);
+    if (loop_of[root] < 0) {
+      loop_of[root] = static_cast<long>(loops.size());
+      loops.push_back({true, {}});
+    }
+    BoundaryLoop& loop = loops[static_cast<std::size_t>(loop_of[root])];
+    loop.vertices.push_back(v);
+    if (next[v].size() != 2) loop.simple = false;
+  }
+  for (BoundaryLoop& loop : loops) {
+    if (loop.simple) loop.vertices = walk(loop.vertices.front(), next);
+  }
+  return loops;
+}
+
+}  // namespace isopeel::verify

@@ -1,0 +1,139 @@
+/// \file surface_distance.cpp
+/// Certified one-sided Hausdorff bounds: Lipschitz bounds on triangles, refined best first.
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <thread>
+
+#include <isopeel/core/vector3.hpp>
+#include <isopeel/verify/surface_distance.hpp>
+#include <isopeel/verify/triangle_index.hpp>
+
+namespace isopeel::verify {
+using namespace isopeel::vector3;
+
+namespace {
+
+/// A triangle (or a piece of one) with the distances of its corners to Σ.
+struct Piece {
+  std::array<Point3, 3> corners;
+  std::array<double, 3> distances;
+  double bound = 0.0;  ///< max distance + covering radius
+};
+
+double covering_radius(const std::array<Point3, 3>& c) {
+  const double longest =
+      std::max({distance(c[0], c[1]), distance(c[1], c[2]), distance(c[2], c[0])});
+  return longest / std::sqrt(3.0);
+}
+
+Piece make_piece(const std::array<Point3, 3>& corners, const std::array<double, 3>& d) {
+  return {corners, d, std::max({d[0], d[1], d[2]}) + covering_radius(corners)};
+}
+
+struct ByBound {
+  bool operator()(const Piece& a, const Piece& b) const { return a.bound < b.bound; }
+};
+
+}  // namespace
+
+std::size_t refinement_budget(const DistanceToSurfaceOptions& options, std::size_t triangles) {
+  return std::max(
+      options.minimum_refinement,
+      static_cast<std::size_t>(options.refinement_per_triangle * static_cast<double>(triangles)));
+}
+
+std::vector<SurfaceFoot> vertex_feet(const TriangleMesh& mesh, const ReferenceSurface& surface) {
+  std::vector<SurfaceFoot> feet(mesh.positions.size());
+  const std::size_t n = feet.size();
+  const std::size_t workers = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 8);
+  auto run = [&](std::size_t w) {
+    for (std::size_t i = w; i < n; i += workers) feet[i] = surface.closest_point(mesh.positions[i]);
+  };
+  if (workers == 1 || n < 1024) {
+    for (std::size_t i = 0; i < n; ++i) feet[i] = surface.closest_point(mesh.positions[i]);
+    return feet;
+  }
+  std::vector<std::thread> threads;
+  for (std::size_t w = 1; w < workers; ++w) threads.emplace_back(run, w);
+  run(0);
+  for (auto& t : threads) t.join();
+  return feet;
+}
+
+DistanceBound distance_to_surface(const TriangleMesh& mesh, const ReferenceSurface& surface,
+                                  const std::vector<SurfaceFoot>& feet,
+                                  const DistanceToSurfaceOptions& options) {
+  DistanceBound result;
+  std::vector<bool> used(mesh.positions.size(), false);
+  std::priority_queue<Piece, std::vector<Piece>, ByBound> queue;
+  for (const Triangle& t : mesh.complex.triangles) {
+    const std::array<Point3, 3> c{mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]]};
+    const std::array<double, 3> d{feet[t[0]].distance, feet[t[1]].distance, feet[t[2]].distance};
+    for (VertexId v : t) used[v] = true;
+    queue.push(make_piece(c, d));
+  }
+  for (std::size_t v = 0; v < feet.size(); ++v) {
+    if (used[v]) result.lower = std::max(result.lower, feet[v].distance);
+  }
+  result.evaluations = feet.size();
+  const std::size_t budget = refinement_budget(options, mesh.complex.triangles.size());
+  std::size_t spent = 0;
+  while (!queue.empty() && spent + 3 <= budget &&
+         queue.top().bound > result.lower * (1.0 + options.relative_gap)) {
+    const Piece piece = queue.top();
+    queue.pop();
+    const auto& c = piece.corners;
+    const std::array<Point3, 3> mid{0.5 * (c[0] + c[1]), 0.5 * (c[1] + c[2]), 0.5 * (c[2] + c[0])};
+    std::array<double, 3> dm{};
+    for (int i = 0; i < 3; ++i) {
+      dm[i] = surface.closest_point(mid[i]).distance;
+      result.lower = std::max(result.lower, dm[i]);
+    }
+    spent += 3;
+    const auto& d = piece.distances;
+    queue.push(make_piece({c[0], mid[0], mid[2]}, {d[0], dm[0], dm[2]}));
+    queue.push(make_piece({mid[0], c[1], mid[1]}, {dm[0], d[1], dm[1]}));
+    queue.push(make_piece({mid[2], mid[1], c[2]}, {dm[2], dm[1], d[2]}));
+    queue.push(make_piece(mid, dm));
+  }
+  result.evaluations += spent;
+  result.upper = queue.empty() ? result.lower : std::max(result.lower, queue.top().bound);
+  return result;
+}
+
+DistanceBound distance_from_surface(const ReferenceSurface& surface, const TriangleMesh& mesh,
+                                    std::size_t net_resolution) {
+  const TriangleMesh net = surface.reference_mesh(net_resolution);
+  const TriangleIndex index(mesh);
+  DistanceBound result;
+  std::vector<bool> used(net.positions.size(), false);
+  double covering = 0.0;
+  for (const Triangle& t : net.complex.triangles) {
+    for (VertexId v : t) used[v] = true;
+    covering = std::max(
+        covering, covering_radius({net.positions[t[0]], net.positions[t[1]], net.positions[t[2]]}));
+  }
+  for (std::size_t v = 0; v < net.positions.size(); ++v) {
+    if (!used[v]) continue;
+    result.lower = std::max(result.lower, index.closest_point(net.positions[v]).distance);
+    ++result.evaluations;
+  }
+  double deviation = 0.0;
+  if (!surface.reference_mesh_is_surface()) {
+    // The net's own Lipschitz bound, unrefined: it only widens `upper` by about the covering
+    // radius again, and refining a net that is there to be coarse would cost more than M.
+    const std::vector<SurfaceFoot> feet = vertex_feet(net, surface);
+    deviation = distance_to_surface(net, surface, feet, {0.0, 0, 0.0}).upper;
+    result.evaluations += feet.size();
+  }
+  result.upper = result.lower + deviation + covering;
+  return result;
+}
+
+nlohmann::json to_json(const DistanceBound& bound) {
+  return {{"lower", bound.lower}, {"upper", bound.upper}, {"evaluations", bound.evaluations}};
+}
+
+}  // namespace isopeel::verify
