@@ -55,6 +55,7 @@ if(ISOPEEL_BUILD_TESTS)
     tests/openmesh_interop_test.cpp
     tests/invariance_test.cpp
     tests/output_comparison_test.cpp
+    tests/isotopy_certificate_test.cpp
     LIBS isopeel::verify)
 endif()
 

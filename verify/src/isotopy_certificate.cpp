@@ -441,10 +441,13 @@ IsotopyCertificate certify_isotopy(const TriangleMesh& mesh, const ReferenceSurf
   for (const Triangle& t : net.complex.triangles) {
     net_edge = std::max(net_edge, longest_edge(corners_of(net, t)));
   }
-  c.collar_area = collar_strip_area(boundary_edges, feet, sigma, c.collar_width + net_edge);
+  // ∂Σ is the polyline itself for a mesh Σ; for a smooth Σ its vertices lie on ∂Σ and a
+  // quarter of the longest net edge is the documented allowance for its chords.
+  const double curve_tolerance = surface.reference_mesh_is_surface() ? 0.0 : 0.25 * net_edge;
+  c.collar_area = collar_strip_area(boundary_edges, feet, sigma, c.collar_width + curve_tolerance);
   if (!certifier.immersed(c) || !certifier.coherent(c, records) ||
       !certifier.fans_wind_once(c, boundary) || !certifier.degree_one(c) ||
-      !boundary_goes_once_around(certifier, c, mesh, feet, sigma, net_edge)) {
+      !boundary_goes_once_around(certifier, c, mesh, feet, sigma, curve_tolerance)) {
     return c;
   }
   c.status = CertificateStatus::Certified;

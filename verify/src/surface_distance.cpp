@@ -79,9 +79,10 @@ DistanceBound distance_to_surface(const TriangleMesh& mesh, const ReferenceSurfa
   }
   result.evaluations = feet.size();
   const std::size_t budget = refinement_budget(options, mesh.complex.triangles.size());
+  const double absolute = options.reach_gap * surface.reach_lower_bound();
   std::size_t spent = 0;
   while (!queue.empty() && spent + 3 <= budget &&
-         queue.top().bound > result.lower * (1.0 + options.relative_gap)) {
+         queue.top().bound > std::max(result.lower * (1.0 + options.relative_gap), absolute)) {
     const Piece piece = queue.top();
     queue.pop();
     const auto& c = piece.corners;
@@ -125,7 +126,7 @@ DistanceBound distance_from_surface(const ReferenceSurface& surface, const Trian
     // The net's own Lipschitz bound, unrefined: it only widens `upper` by about the covering
     // radius again, and refining a net that is there to be coarse would cost more than M.
     const std::vector<SurfaceFoot> feet = vertex_feet(net, surface);
-    deviation = distance_to_surface(net, surface, feet, {0.0, 0, 0.0}).upper;
+    deviation = distance_to_surface(net, surface, feet, {0.0, 0, 0.0, 0.0}).upper;
     result.evaluations += feet.size();
   }
   result.upper = result.lower + deviation + covering;

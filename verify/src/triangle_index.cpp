@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -128,19 +129,25 @@ TriangleFoot TriangleIndex::closest_point(const Point3& q) const {
   const Impl::BoxPoint query(q[0], q[1], q[2]);
   TriangleFoot best;
   best.distance = std::numeric_limits<double>::infinity();
-  // The query iterator returns the boxes in increasing (box) distance; a box farther than
-  // the best triangle point found cannot hold a nearer one.
-  for (auto it = impl_->tree.qbegin(bgi::nearest(query, static_cast<unsigned>(size())));
-       it != impl_->tree.qend(); ++it) {
-    if (bg::distance(query, it->first) > best.distance) break;
-    const auto& c = impl_->corners[it->second];
-    TriangleFoot candidate = closest_point_on_triangle(q, c[0], c[1], c[2]);
-    if (candidate.distance < best.distance) {
-      candidate.triangle = it->second;
-      best = candidate;
+  std::vector<Impl::Value> found;
+  // The k boxes nearest to q: once the best triangle point among them is no farther than the
+  // farthest of those boxes, every other box (farther still) is beaten; else k grows.
+  for (std::size_t k = 8;; k *= 4) {
+    found.clear();
+    impl_->tree.query(bgi::nearest(query, static_cast<unsigned>(std::min(k, size()))),
+                      std::back_inserter(found));
+    double farthest_box = 0.0;
+    for (const Impl::Value& value : found) {
+      farthest_box = std::max(farthest_box, bg::distance(query, value.first));
+      const auto& c = impl_->corners[value.second];
+      TriangleFoot candidate = closest_point_on_triangle(q, c[0], c[1], c[2]);
+      if (candidate.distance < best.distance) {
+        candidate.triangle = value.second;
+        best = candidate;
+      }
     }
+    if (best.distance <= farthest_box || found.size() >= size()) return best;
   }
-  return best;
 }
 
 }  // namespace isopeel::verify

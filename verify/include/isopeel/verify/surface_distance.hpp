@@ -30,9 +30,11 @@ struct DistanceToSurfaceOptions {
   /// Extra closest-point queries a refinement may spend: this many per triangle...
   double refinement_per_triangle = 2.0;
   /// ...but at least this many, so that small meshes are refined to a tight bound.
-  std::size_t minimum_refinement = 200000;
-  /// Stop refining once upper ≤ lower · (1 + relative_gap).
+  std::size_t minimum_refinement = 50000;
+  /// Stop refining once upper ≤ max(lower · (1 + relative_gap), reach_gap × ρ): distances
+  /// matter relative to the reach (condition (i) of the certificate is upper < ρ).
   double relative_gap = 0.1;
+  double reach_gap = 0.01;
 };
 
 /// The closest-point queries a refinement of a mesh of `triangles` triangles may spend:

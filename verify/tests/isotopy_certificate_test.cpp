@@ -1,0 +1,190 @@
+/// \file isotopy_certificate_test.cpp
+/// The normal-projection certificate and the distance bounds on a flat reference square, where
+/// every expected value follows from the construction: Σ = the unit square z = 0 (a
+/// MeshSurface with the reach 0.5 given, as a user would give it), M a grid over it.
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <isopeel/core/errors.hpp>
+#include <isopeel/verify/isotopy_certificate.hpp>
+#include <isopeel/verify/mesh_surface.hpp>
+#include <isopeel/verify/reference_comparison.hpp>
+#include <isopeel/verify/surface_distance.hpp>
+#include <isopeel/verify/triangle_index.hpp>
+
+namespace isopeel::verify {
+namespace {
+
+/// The unit square z = 0 as an n × n vertex grid, every cell split along its diagonal,
+/// consistently oriented (normals +z).
+TriangleMesh square_grid(int n) {
+  TriangleMesh mesh;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) mesh.positions.push_back({i / (n - 1.0), j / (n - 1.0), 0.0});
+  }
+  auto id = [n](int i, int j) { return static_cast<VertexId>(j * n + i); };
+  for (int j = 0; j + 1 < n; ++j) {
+    for (int i = 0; i + 1 < n; ++i) {
+      mesh.complex.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      mesh.complex.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  }
+  mesh.complex.vertex_count = mesh.positions.size();
+  return mesh;
+}
+
+const MeshSurface& square() {
+  static const MeshSurface surface(square_grid(41), 0.5, "square");
+  return surface;
+}
+
+TEST(TriangleIndex, ClosestPointOnTriangleRegions) {
+  // Source: elementary geometry of the triangle (0,0,0), (1,0,0), (0,1,0).
+  const Point3 a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0};
+  EXPECT_DOUBLE_EQ(closest_point_on_triangle({0.2, 0.2, 3}, a, b, c).distance, 3.0);
+  EXPECT_DOUBLE_EQ(closest_point_on_triangle({-1, -1, 0}, a, b, c).distance, std::sqrt(2.0));
+  const TriangleFoot edge = closest_point_on_triangle({0.5, -2, 0}, a, b, c);
+  EXPECT_DOUBLE_EQ(edge.distance, 2.0);
+  EXPECT_DOUBLE_EQ(edge.barycentric[2], 0.0);  // on edge ab
+  EXPECT_NEAR(closest_point_on_triangle({1, 1, 0}, a, b, c).distance, std::sqrt(0.5), 1e-15);
+}
+
+TEST(TriangleIndex, AgreesWithBruteForce) {
+  // Source: the minimum over all triangles, computed one by one.
+  const TriangleMesh mesh = square_grid(9);
+  const TriangleIndex index(mesh);
+  for (const Point3 q : {Point3{0.31, 0.77, 0.2}, Point3{-0.5, 0.5, -0.1}, Point3{2, 2, 2}}) {
+    double best = 1e9;
+    for (const Triangle& t : mesh.complex.triangles) {
+      best = std::min(best, closest_point_on_triangle(q, mesh.positions[t[0]], mesh.positions[t[1]],
+                                                      mesh.positions[t[2]])
+                                .distance);
+    }
+    EXPECT_DOUBLE_EQ(index.closest_point(q).distance, best);
+  }
+}
+
+TEST(MeshSurface, RejectsBadReferenceMeshes) {
+  TriangleMesh fin = square_grid(3);
+  fin.positions.push_back({0.5, 0.5, 1.0});
+  fin.complex.vertex_count = fin.positions.size();
+  fin.complex.triangles.push_back({0, 4, 9});  // a third triangle on edge 0-4
+  EXPECT_THROW(MeshSurface(fin, std::nullopt, "fin.off"), InputError);
+  EXPECT_THROW(MeshSurface(TriangleMesh{}, std::nullopt, "empty.off"), InputError);
+  EXPECT_THROW(MeshSurface(square_grid(3), -1.0, "square.off"), InputError);
+}
+
+TEST(MeshSurface, BoundaryFlagAndArea) {
+  EXPECT_NEAR(square().area(), 1.0, 1e-12);  // the unit square
+  EXPECT_TRUE(square().closest_point({-0.5, 0.5, 0.0}).on_boundary);
+  EXPECT_FALSE(square().closest_point({0.5, 0.5, 0.3}).on_boundary);
+  EXPECT_NEAR(std::abs(square().closest_point({0.5, 0.5, 0.3}).normal[2]), 1.0, 1e-12);
+}
+
+TEST(SurfaceDistance, BoundsBracketTheTrueDistance) {
+  // M = the square lifted by 0.01: both one-sided distances are exactly 0.01.
+  TriangleMesh lifted = square_grid(21);
+  for (Point3& p : lifted.positions) p[2] = 0.01;
+  const ReferenceComparison r = compare_to_reference(lifted, square());
+  EXPECT_LE(r.to_reference.lower, 0.01 + 1e-12);
+  EXPECT_GE(r.to_reference.upper, 0.01 - 1e-12);
+  EXPECT_NEAR(r.to_reference.lower, 0.01, 1e-12);  // attained at every vertex
+  EXPECT_LE(r.from_reference.lower, 0.01 + 1e-12);
+  EXPECT_GE(r.from_reference.upper, 0.01);
+}
+
+TEST(IsotopyCertificate, GridOfTheSquareIsCertified) {
+  const IsotopyCertificate c = certify_isotopy(square_grid(21), square());
+  EXPECT_EQ(c.status, CertificateStatus::Certified) << c.failure;
+  EXPECT_EQ(c.boundary_loops_matched, 1);  // ∂Σ is one square loop
+  EXPECT_NEAR(c.projected_area, 1.0, 1e-9);
+}
+
+TEST(IsotopyCertificate, MovedBeyondTheReachFailsOne) {
+  TriangleMesh far = square_grid(21);
+  for (Point3& p : far.positions) p[2] = 0.6;  // ρ = 0.5
+  const IsotopyCertificate c = certify_isotopy(far, square());
+  EXPECT_EQ(c.status, CertificateStatus::Failed);
+  EXPECT_EQ(c.failed_condition, 1) << c.failure;
+}
+
+TEST(IsotopyCertificate, FoldedTriangleFailsTwoAtThatTriangle) {
+  // Vertex (10, 10) of the 21-grid moved across its right neighbour: the triangles of its
+  // fan on that side reverse their orientation in the plane.
+  TriangleMesh folded = square_grid(21);
+  folded.positions[10 * 21 + 10][0] += 0.08;  // the grid step is 0.05
+  const IsotopyCertificate c = certify_isotopy(folded, square());
+  EXPECT_EQ(c.status, CertificateStatus::Failed);
+  EXPECT_EQ(c.failed_condition, 2) << c.failure;
+  EXPECT_NE(c.failure.find("220"), std::string::npos) << c.failure;  // the moved vertex 10·21+10
+}
+
+TEST(IsotopyCertificate, MissingPatchFailsThree) {
+  // The cells with both coordinates in [0.3, 0.7] removed: 0.16 of the area (> τ = 0.05),
+  // far from ∂Σ, so the collar strip does not excuse it.
+  TriangleMesh holed = square_grid(21);
+  auto& t = holed.complex.triangles;
+  t.erase(std::remove_if(t.begin(), t.end(),
+                         [&](const Triangle& tri) {
+                           for (VertexId v : tri) {
+                             const Point3& p = holed.positions[v];
+                             if (p[0] < 0.3 - 1e-9 || p[0] > 0.7 + 1e-9 || p[1] < 0.3 - 1e-9 ||
+                                 p[1] > 0.7 + 1e-9) {
+                               return false;
+                             }
+                           }
+                           return true;
+                         }),
+          t.end());
+  const IsotopyCertificate c = certify_isotopy(holed, square());
+  EXPECT_EQ(c.status, CertificateStatus::Failed);
+  EXPECT_EQ(c.failed_condition, 3) << c.failure;
+}
+
+TEST(IsotopyCertificate, DoubleCoverFailsThree) {
+  // Two copies of the grid: a local homeomorphism of degree two (area 2).
+  TriangleMesh twice = square_grid(21);
+  const std::size_t n = twice.positions.size();
+  const auto faces = twice.complex.triangles;
+  for (std::size_t i = 0; i < n; ++i) {
+    Point3 p = twice.positions[i];
+    p[2] = 1e-3;
+    twice.positions.push_back(p);
+  }
+  for (Triangle f : faces) {
+    for (VertexId& v : f) v = static_cast<VertexId>(v + n);
+    twice.complex.triangles.push_back(f);
+  }
+  twice.complex.vertex_count = twice.positions.size();
+  const IsotopyCertificate c = certify_isotopy(twice, square());
+  EXPECT_EQ(c.failed_condition, 3) << c.failure;
+}
+
+TEST(IsotopyCertificate, ShrunkBoundaryFailsFour) {
+  // The grid scaled by 0.98 about the centre: its boundary runs 0.01 inside ∂Σ, and the
+  // area it misses (0.04) is below τ = 0.05, so only (iv) can see it.
+  TriangleMesh small = square_grid(21);
+  for (Point3& p : small.positions) {
+    p[0] = 0.5 + 0.98 * (p[0] - 0.5);
+    p[1] = 0.5 + 0.98 * (p[1] - 0.5);
+  }
+  IsotopyCertificateOptions options;
+  options.collar_width = 0.001;  // the boundary is 0.01 inside: outside this collar
+  const IsotopyCertificate c = certify_isotopy(small, square(), options);
+  EXPECT_EQ(c.failed_condition, 4) << c.failure;
+}
+
+TEST(IsotopyCertificate, NonManifoldIsNotApplicable) {
+  TriangleMesh fin = square_grid(3);
+  fin.positions.push_back({0.5, 0.5, 0.3});
+  fin.complex.vertex_count = fin.positions.size();
+  fin.complex.triangles.push_back({0, 4, 9});
+  EXPECT_EQ(certify_isotopy(fin, square()).status, CertificateStatus::NotApplicable);
+}
+
+}  // namespace
+}  // namespace isopeel::verify
