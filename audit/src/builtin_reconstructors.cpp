@@ -30,7 +30,7 @@ class BuiltinReconstructor final : public Reconstructor {
     RunOutput out;
     const auto start = std::chrono::steady_clock::now();
     try {
-      out.complex = function_(points);
+      out.mesh = verify::TriangleMesh{points, function_(points)};
     } catch (const std::exception& e) {
       out.failure = Failure::Crash;
       out.detail = std::string("exception: ") + e.what();
@@ -39,7 +39,7 @@ class BuiltinReconstructor final : public Reconstructor {
     if (limits.timeout_seconds > 0 && out.seconds > limits.timeout_seconds) {
       out.failure = Failure::Timeout;
       out.detail = "in-process run took longer than the timeout (not interrupted)";
-      out.complex.reset();
+      out.mesh.reset();
     }
     return out;
   }

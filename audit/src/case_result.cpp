@@ -8,7 +8,7 @@ namespace isopeel::audit {
 
 namespace {
 
-constexpr std::array<std::pair<Failure, std::string_view>, 8> kFailureNames{{
+constexpr std::array<std::pair<Failure, std::string_view>, 11> kFailureNames{{
     {Failure::None, "none"},
     {Failure::Crash, "crash"},
     {Failure::Timeout, "timeout"},
@@ -16,6 +16,9 @@ constexpr std::array<std::pair<Failure, std::string_view>, 8> kFailureNames{{
     {Failure::UnreadableOutput, "unreadable output"},
     {Failure::NonManifold, "non-manifold"},
     {Failure::WrongTopology, "wrong topology"},
+    {Failure::WrongIsotopyClass, "wrong isotopy class"},
+    {Failure::FarFromSurface, "far from surface"},
+    {Failure::CertificateFailed, "certificate failed"},
     {Failure::SamplingFailed, "sampling failed"},
 }};
 
@@ -35,6 +38,24 @@ TopologySummary summary_from_json(const nlohmann::json& j) {
   s.manifold = j.at("manifold").get<bool>();
   s.components = j.at("components").get<long>();
   return s;
+}
+
+nlohmann::json closeness_json(const Closeness& c) {
+  return {
+      {"to_surface_lower", c.to_surface_lower},     {"to_surface_upper", c.to_surface_upper},
+      {"from_surface_lower", c.from_surface_lower}, {"from_surface_upper", c.from_surface_upper},
+      {"default_alpha", c.default_alpha},           {"certificate", c.certificate}};
+}
+
+Closeness closeness_from_json(const nlohmann::json& j) {
+  Closeness c;
+  c.to_surface_lower = j.at("to_surface_lower").get<double>();
+  c.to_surface_upper = j.at("to_surface_upper").get<double>();
+  c.from_surface_lower = j.at("from_surface_lower").get<double>();
+  c.from_surface_upper = j.at("from_surface_upper").get<double>();
+  c.default_alpha = j.at("default_alpha").get<double>();
+  c.certificate = j.at("certificate").get<std::string>();
+  return c;
 }
 
 }  // namespace
@@ -74,6 +95,7 @@ nlohmann::json to_json(const CaseResult& r) {
   j["expected"] = summary_json(r.expected);
   j["found"] = r.found ? summary_json(*r.found) : nlohmann::json(nullptr);
   j["classification"] = r.classification;
+  j["closeness"] = r.closeness ? closeness_json(*r.closeness) : nlohmann::json(nullptr);
   j["seconds"] = r.seconds;
   j["triangles"] = r.triangles;
   j["detail"] = r.detail;
@@ -96,6 +118,9 @@ CaseResult case_result_from_json(const nlohmann::json& j, std::string_view sourc
     r.expected = summary_from_json(j.at("expected"));
     if (!j.at("found").is_null()) r.found = summary_from_json(j.at("found"));
     r.classification = j.at("classification").get<std::string>();
+    if (j.contains("closeness") && !j.at("closeness").is_null()) {
+      r.closeness = closeness_from_json(j.at("closeness"));
+    }
     r.seconds = j.at("seconds").get<double>();
     r.triangles = j.at("triangles").get<std::size_t>();
     r.detail = j.at("detail").get<std::string>();

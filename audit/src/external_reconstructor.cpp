@@ -78,7 +78,8 @@ class ExternalReconstructor final : public Reconstructor {
     }
     try {
       const auto mesh = verify::read_polygon_mesh(output);
-      out.complex = verify::to_triangle_complex(mesh, /*merge_coincident=*/true).complex;
+      out.mesh = static_cast<verify::TriangleMesh>(
+          verify::to_triangle_complex(mesh, /*merge_coincident=*/true));
     } catch (const InputError& e) {
       out.failure = Failure::UnreadableOutput;
       // The reader names the temporary file; the work folder is removed, so keep only the

@@ -18,7 +18,7 @@ namespace isopeel::audit {
 namespace {
 
 constexpr const char* kFormat = "isopeel-audit";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;  // 2: closeness and the isotopy failure kinds
 
 std::string exact(double value) {
   std::ostringstream out;
@@ -314,7 +314,8 @@ std::vector<CaseResult> read_previous_results(const std::filesystem::path& folde
   const auto j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded() || !j.is_object()) throw InputError(path.string() + ": not valid JSON");
   if (j.value("format", std::string()) != kFormat || j.value("version", 0) != kVersion) {
-    throw InputError(path.string() + ": not an isopeel-audit version 1 report");
+    throw InputError(path.string() + ": not an isopeel-audit version " + std::to_string(kVersion) +
+                     " report (an older audit's verdicts lack the isotopy checks: start afresh)");
   }
   const auto cases = j.find("cases");
   if (cases == j.end() || !cases->is_array()) {

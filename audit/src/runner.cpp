@@ -48,14 +48,20 @@ CaseResult run_task(const AuditCase& audit_case, const Reconstructor& reconstruc
   result.seconds = output.seconds;
   result.failure = output.failure;
   result.detail = output.detail;
-  if (!output.complex) return result;
+  if (!output.mesh) return result;
 
   try {
-    const verify::TopologyReport report = verify::topology(*output.complex);
-    result.triangles = output.complex->triangles.size();
+    const verify::TopologyReport report = verify::topology(output.mesh->complex);
+    result.triangles = output.mesh->complex.triangles.size();
     result.found = summary_of(report);
     result.classification = report.classification;
-    const auto verdict = judge(report, sample.truth);
+    auto verdict = judge(report, sample.truth);
+    if (verdict.failure == Failure::None && sample.surface) {
+      const verify::ReferenceComparison comparison =
+          verify::compare_to_reference(*output.mesh, *sample.surface);
+      result.closeness = closeness_of(comparison, sample.default_alpha);
+      verdict = judge(*result.closeness, comparison.certificate);
+    }
     result.failure = verdict.failure;
     result.detail = verdict.detail;
   } catch (const std::exception& e) {

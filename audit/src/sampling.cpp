@@ -4,7 +4,9 @@
 #include <isopeel/audit/sampling.hpp>
 #include <isopeel/core/errors.hpp>
 #include <isopeel/generators/catalog.hpp>
+#include <isopeel/generators/nearest_neighbours.hpp>
 #include <isopeel/generators/sampler.hpp>
+#include <isopeel/verify/alpha_rule.hpp>
 
 namespace isopeel::audit {
 
@@ -44,13 +46,19 @@ void check_recipe(const Recipe& recipe) {
 }
 
 PreparedSample prepare_sample(const AuditCase& audit_case) {
-  const auto surface = generators::make_surface(audit_case.recipe.surface);
+  const std::shared_ptr<const generators::Surface> surface =
+      generators::make_surface(audit_case.recipe.surface);
   auto options = sampler_options(audit_case.recipe.sampler);
   options.n = audit_case.recipe.n;
   options.seed = audit_case.seed;
   PreparedSample prepared;
   prepared.points = generators::sample(*surface, options).points;
   prepared.truth = surface->truth();
+  prepared.surface = surface;
+  if (prepared.points.size() >= 2) {
+    prepared.default_alpha =
+        verify::kDefaultAlphaFactor * generators::max_nearest_neighbour_distance(prepared.points);
+  }
   return prepared;
 }
 

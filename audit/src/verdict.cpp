@@ -1,5 +1,9 @@
+#include <algorithm>
+#include <string>
+
 #include <isopeel/audit/verdict.hpp>
 #include <isopeel/core/errors.hpp>
+#include <isopeel/core/number_format.hpp>
 #include <isopeel/verify/expectation.hpp>
 
 namespace isopeel::audit {
@@ -34,6 +38,39 @@ Verdict judge(const verify::TopologyReport& found, const verify::SurfaceTruth& e
                 std::to_string(found.non_manifold_vertices) + " non-manifold vertices)";
   } else {
     v.failure = Failure::WrongTopology;
+  }
+  return v;
+}
+
+Closeness closeness_of(const verify::ReferenceComparison& comparison, double default_alpha) {
+  Closeness c;
+  c.to_surface_lower = comparison.to_reference.lower;
+  c.to_surface_upper = comparison.to_reference.upper;
+  c.from_surface_lower = comparison.from_reference.lower;
+  c.from_surface_upper = comparison.from_reference.upper;
+  c.default_alpha = default_alpha;
+  c.certificate = verify::to_string(comparison.certificate.status);
+  if (comparison.certificate.status == verify::CertificateStatus::Certified &&
+      !comparison.certificate.reach_proven) {
+    c.certificate += " (reach not proven)";
+  }
+  return c;
+}
+
+Verdict judge(const Closeness& closeness, const verify::IsotopyCertificate& certificate) {
+  Verdict v;
+  const double far = std::max(closeness.to_surface_lower, closeness.from_surface_lower);
+  if (closeness.default_alpha > 0.0 && far > closeness.default_alpha) {
+    v.failure = Failure::FarFromSurface;
+    v.detail = "Hausdorff distance ≥ " + format_significant(far) + " (to Σ ≥ " +
+               format_significant(closeness.to_surface_lower) + ", from Σ ≥ " +
+               format_significant(closeness.from_surface_lower) +
+               ") > default α = " + format_significant(closeness.default_alpha);
+    return v;
+  }
+  if (certificate.status != verify::CertificateStatus::Certified) {
+    v.failure = Failure::CertificateFailed;
+    v.detail = verify::to_string(certificate.status) + ": " + certificate.failure;
   }
   return v;
 }

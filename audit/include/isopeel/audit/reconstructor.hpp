@@ -14,16 +14,17 @@
 #include <isopeel/audit/case_result.hpp>
 #include <isopeel/audit/process.hpp>
 #include <isopeel/verify/complex.hpp>
+#include <isopeel/verify/triangle_mesh.hpp>
 
 namespace isopeel::audit {
 
-/// What one run produced. When `complex` is set, `failure` is None and the verdict is still
-/// to be made against the truth (verdict.hpp).
+/// What one run produced. When `mesh` is set, `failure` is None and the verdict is still
+/// to be made against the truth and Σ (verdict.hpp).
 struct RunOutput {
   Failure failure = Failure::None;  ///< None, Crash, Timeout, NoOutput or UnreadableOutput
   std::string detail;
   double seconds = 0.0;  ///< wall time of the reconstruction (external: of the process)
-  std::optional<verify::TriangleComplex> complex;
+  std::optional<verify::TriangleMesh> mesh;
 };
 
 /// A reconstructor. Implementations are immutable and run() is called from several threads.

@@ -2,10 +2,12 @@
 /// \file sampling.hpp
 /// The sample and the truth of an audit case, from isopeel::generators.
 
+#include <memory>
 #include <vector>
 
 #include <isopeel/audit/audit_case.hpp>
 #include <isopeel/verify/complex.hpp>
+#include <isopeel/verify/reference_surface.hpp>
 #include <isopeel/verify/surface_truth.hpp>
 
 namespace isopeel::audit {
@@ -14,6 +16,11 @@ namespace isopeel::audit {
 struct PreparedSample {
   std::vector<Point3> points;
   verify::SurfaceTruth truth;  ///< generators' Surface::truth()
+  /// Σ itself, for the distances and the isotopy certificate of the verdict.
+  std::shared_ptr<const verify::ReferenceSurface> surface;
+  /// The paper's default α = 6 × the largest nearest-neighbour distance of `points`: the
+  /// scale of "far from surface" (verdict.hpp).
+  double default_alpha = 0.0;
 };
 
 /// Checks, before any work, that the recipe's surface spec and sampler name are valid

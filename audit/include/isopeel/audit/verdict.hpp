@@ -5,6 +5,7 @@
 #include <string>
 
 #include <isopeel/audit/case_result.hpp>
+#include <isopeel/verify/reference_comparison.hpp>
 #include <isopeel/verify/surface_truth.hpp>
 #include <isopeel/verify/topology.hpp>
 
@@ -29,5 +30,18 @@ struct Verdict {
 /// order above, and for a non-manifold mesh the counts of its non-manifold edges and vertices.
 [[nodiscard]] Verdict judge(const verify::TopologyReport& found,
                             const verify::SurfaceTruth& expected);
+
+/// The closeness row of a comparison with Σ (verify::compare_to_reference).
+[[nodiscard]] Closeness closeness_of(const verify::ReferenceComparison& comparison,
+                                     double default_alpha);
+
+/// The verdict on a mesh of the right topology and isotopy invariants against Σ, in order:
+/// Failure::FarFromSurface when an attained distance (lower bound, so certainly) of either
+/// direction exceeds the default α — the paper's scale: a PEEL output lies in the α-complex,
+/// whose simplices are within α of the samples — then Failure::CertificateFailed when the
+/// certificate is not "certified" (detail: its failure text). A certificate that holds only
+/// with an unproven reach still matches; the row's certificate text says so.
+[[nodiscard]] Verdict judge(const Closeness& closeness,
+                            const verify::IsotopyCertificate& certificate);
 
 }  // namespace isopeel::audit

@@ -32,4 +32,13 @@ inline std::string format_shortest(double value) {
   return {buffer.data(), result.ptr};
 }
 
+/// `value` with `digits` significant digits (std::chars_format::general), for messages:
+/// format_significant(0.012345) → "0.01235". Complexity: O(1). \pre 1 ≤ digits ≤ 17.
+inline std::string format_significant(double value, int digits = 4) {
+  NumberBuffer buffer;
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value,
+                                    std::chars_format::general, digits);
+  return {buffer.data(), result.ptr};
+}
+
 }  // namespace isopeel
