@@ -12,7 +12,8 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/cli_config.hpp
 isopeel_gtest(cli_tests LABELS cli SOURCES
   cli_runner.cpp
   cli_basics_test.cpp
-  LIBS isopeel::verify)
+  peel_command_test.cpp
+  LIBS isopeel::verify nlohmann_json::nlohmann_json)
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(cli_tests isopeel)
 

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -158,7 +159,14 @@ void print_text(const PeelArguments& args, const reference::PeelReconstruction& 
   s << "alpha-complex: V " << k.vertices << ", E " << k.edges << ", F " << k.triangles << ", T "
     << k.tetrahedra << ", chi " << k.euler_characteristic << "\n";
   s << "peels: " << p.top_down_peels + p.other_peels << " (" << p.top_down_peels << " top-down, "
-    << p.other_peels << " other; order " << args.order << ")\n";
+    << p.other_peels << " other; order " << args.order;
+  if (p.smallest_peel_dihedral) {
+    std::ostringstream degrees;
+    degrees << std::fixed << std::setprecision(2)
+            << *p.smallest_peel_dihedral * 180.0 / std::numbers::pi;
+    s << "; smallest angle " << degrees.str() << " deg";
+  }
+  s << ")\n";
   s << "stuck tetrahedra: " << p.stuck.size() << "\n";
   if (!p.leftover_edges.empty() || !p.leftover_vertices.empty()) {
     s << "leftover: " << p.leftover_edges.size() << " edges, " << p.leftover_vertices.size()

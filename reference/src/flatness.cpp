@@ -2,6 +2,7 @@
 /// Dihedral angles and ε-flatness types (see flatness.hpp).
 
 #include <cmath>
+#include <numbers>
 
 #include <isopeel/core/vector3.hpp>
 #include <isopeel/reference/flatness.hpp>

@@ -145,6 +145,9 @@ PeelResult peel(PeelableComplex k, const PeelOptions& options,
     peel_step(k, c.tet, c.edge);
     const bool top_down = is_top_down(c.dihedral);
     ++(top_down ? result.top_down_peels : result.other_peels);
+    if (!result.smallest_peel_dihedral || c.dihedral < *result.smallest_peel_dihedral) {
+      result.smallest_peel_dihedral = c.dihedral;
+    }
     if (options.record_sequence) {
       result.sequence.steps.push_back(
           PeelStep{k.tetrahedra()[c.tet], k.edges()[c.edge], c.dihedral});

@@ -78,6 +78,9 @@ nlohmann::json to_json(const PeelResult& result) {
   j["peels"] = result.top_down_peels + result.other_peels;
   j["top_down_peels"] = result.top_down_peels;
   j["other_peels"] = result.other_peels;
+  j["smallest_peel_dihedral"] = result.smallest_peel_dihedral
+                                    ? nlohmann::json(*result.smallest_peel_dihedral)
+                                    : nlohmann::json(nullptr);
   j["stuck_tetrahedra"] = result.stuck.size();
   j["stuck"] = std::move(listed);
   j["leftover_edges"] = result.leftover_edges.size();

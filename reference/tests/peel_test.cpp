@@ -109,7 +109,7 @@ TEST(Peel, SliverOrders) {
     angles[i] = dihedral_angle(p[e[0]], p[e[1]], p[o[0]], p[o[1]]);
   }
   // Independent check that this is 2-2-flat: exactly the diagonals 02 (index 1) and 13
-  // (index 4) exceed π/2.
+  // (index 4) are large (≥ π − kFlatAngleThreshold = 150°).
   for (std::size_t i = 0; i < 6; ++i) EXPECT_EQ(is_top_down(angles[i]), i == 1 || i == 4) << i;
   const auto largest =
       static_cast<std::size_t>(std::max_element(angles.begin(), angles.end()) - angles.begin());
@@ -121,11 +121,16 @@ TEST(Peel, SliverOrders) {
   EXPECT_EQ(top.sequence.steps[0].edge, verify::edges_of(tet)[largest]);
   EXPECT_DOUBLE_EQ(top.sequence.steps[0].dihedral, angles[largest]);
   EXPECT_EQ(top.top_down_peels, 1u);
+  // One peel: the smallest peel angle is that peel's angle, computed above from the points.
+  ASSERT_TRUE(top.smallest_peel_dihedral.has_value());
+  EXPECT_DOUBLE_EQ(*top.smallest_peel_dihedral, angles[largest]);
 
   const PeelResult bottom = peel(k, with_order(PeelOrder::BottomUp), p);
   ASSERT_EQ(bottom.sequence.steps.size(), 1u);
   EXPECT_EQ(bottom.sequence.steps[0].edge, verify::edges_of(tet)[smallest]);
   EXPECT_EQ(bottom.other_peels, 1u);
+  ASSERT_TRUE(bottom.smallest_peel_dihedral.has_value());
+  EXPECT_DOUBLE_EQ(*bottom.smallest_peel_dihedral, angles[smallest]);
 
   const PeelResult any = peel(k, with_order(PeelOrder::Any), p);
   ASSERT_EQ(any.sequence.steps.size(), 1u);
@@ -166,6 +171,7 @@ TEST(Peel, StuckTetrahedronIsReported) {
   ASSERT_EQ(r.stuck.size(), 1u);
   EXPECT_EQ(r.stuck[0].tet, (Tetrahedron{0, 1, 2, 3}));
   for (const auto count : r.stuck[0].edge_triangle_counts) EXPECT_EQ(count, 3u);
+  EXPECT_FALSE(r.smallest_peel_dihedral.has_value());  // nothing was peeled
 }
 
 // A strip of 3 tets 0123, 1234, 2345, each sharing a triangle with the next. Edges 01, 14

@@ -4,6 +4,7 @@
 /// (peel.hpp, sequence_io.hpp, verify's to_json) on a sampled open cylinder.
 
 #include <algorithm>
+#include <numbers>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include <isopeel/core/hash.hpp>
 #include <isopeel/generators/catalog.hpp>
 #include <isopeel/generators/sampler.hpp>
+#include <isopeel/reference/flatness.hpp>
 #include <isopeel/reference/reconstruction.hpp>
 #include <isopeel/reference/sequence_io.hpp>
 #include <isopeel/verify/topology.hpp>
@@ -57,7 +59,8 @@ TEST(Reconstruction, HandsOnTheOrientedOutputWithItsReport) {
 }
 
 TEST(Reconstruction, JsonSummaryHasEachStagesNumbers) {
-  const PeelReconstruction r = reconstruct_with_peel(cylinder_points());
+  const auto points = cylinder_points();
+  const PeelReconstruction r = reconstruct_with_peel(points);
   const nlohmann::json j = to_json(r);
   EXPECT_EQ(j.at("points"), r.point_count);
   EXPECT_EQ(j.at("alpha"), r.alpha);
@@ -67,6 +70,16 @@ TEST(Reconstruction, JsonSummaryHasEachStagesNumbers) {
   EXPECT_EQ(j.at("order"), "top-down");
   EXPECT_EQ(j.at("peels"), r.peel.top_down_peels + r.peel.other_peels);
   EXPECT_EQ(j.at("stuck_tetrahedra"), r.peel.stuck.size());
+  // The smallest peel angle is the minimum of the recorded steps' angles, each recomputed
+  // here from the points by flatness.hpp's dihedral_angle_at.
+  ASSERT_FALSE(r.peel.sequence.steps.empty());
+  double smallest = std::numbers::pi;
+  for (const PeelStep& step : r.peel.sequence.steps) {
+    smallest = std::min(smallest, dihedral_angle_at(points, step.tet, step.edge));
+  }
+  EXPECT_DOUBLE_EQ(j.at("smallest_peel_dihedral").get<double>(), smallest);
+  // Below 150° exactly when some peel was not top-down (dihedral_angle.hpp).
+  EXPECT_EQ(smallest<std::numbers::pi - kFlatAngleThreshold, r.peel.other_peels> 0);
   EXPECT_EQ(j.at("stuck").size(), std::min(r.peel.stuck.size(), kListedStuckTetrahedra));
   EXPECT_EQ(j.at("oriented"), r.oriented.all_oriented);
   EXPECT_EQ(j.at("output"), verify::to_json(r.oriented.report));

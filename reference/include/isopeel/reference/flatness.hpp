@@ -6,7 +6,6 @@
 
 #include <array>
 #include <cstddef>
-#include <numbers>
 #include <string_view>
 #include <vector>
 
@@ -37,12 +36,11 @@ namespace isopeel::reference {
 enum class Flatness { TwoTwoFlat, OneThreeFlat, NotFlat };
 
 /// The threshold that makes O(ε) concrete: an angle is large iff ≥ π − θ, small iff ≤ θ.
-/// Default θ = 30°: the paper's O(ε) has no explicit constant. Any θ < 70.5° keeps a regular
-/// tet NotFlat; θ = 30° is generous for the slivers of C_α(P) in Theorem 3's window (their
-/// flat angles are within a few degrees of 0 and π; measured values in docs/sequences.md)
-/// and still far from the angles of well-shaped tets. \pre 0 < threshold < π/2.
+/// Default θ = kFlatAngleThreshold (30°, justified in dihedral_angle.hpp), the same angle
+/// PEEL's is_top_down() uses; a different θ is for experiments (`isopeel sequence classify
+/// --threshold`). \pre 0 < threshold < π/2.
 struct FlatnessOptions {
-  double threshold = std::numbers::pi / 6.0;  ///< θ in radians
+  double threshold = kFlatAngleThreshold;  ///< θ in radians
 };
 
 /// One tet's angles and type.
@@ -59,8 +57,8 @@ struct TetFlatness {
 
 /// Whether peeling `tet` at `edge` is top-down (§3.3) under threshold θ: its dihedral angle
 /// at `edge` is large (≥ π − θ). Defined for any tet; for a 2-2-flat one it means one of its
-/// two diagonals. (peel.hpp's is_top_down(double) uses the looser angle > π/2 to count
-/// PEEL's own steps; both agree on every tet that is 2-2-flat under θ ≤ π/2.)
+/// two diagonals. With the default θ it equals is_top_down(dihedral_angle_at(…)), the test
+/// PEEL counts its own steps with.
 [[nodiscard]] bool is_top_down_peel(const std::vector<Point3>& positions, const Tetrahedron& tet,
                                     const Edge& edge, const FlatnessOptions& options = {});
 

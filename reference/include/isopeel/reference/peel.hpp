@@ -5,11 +5,12 @@
 
 #include <array>
 #include <cstddef>
-#include <numbers>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include <isopeel/reference/dihedral_angle.hpp>
 #include <isopeel/reference/peel_sequence.hpp>
 #include <isopeel/reference/peelable_complex.hpp>
 #include <isopeel/verify/complex.hpp>
@@ -46,14 +47,6 @@ enum class PeelOrder {
 /// Inverse of to_string. \throws InputError naming the value and the accepted names.
 [[nodiscard]] PeelOrder parse_peel_order(std::string_view name);
 
-/// A peel of a 2-2-flat tetrahedron is top-down (§3.3) when its edge subtends a dihedral
-/// angle of π − O(ε). We call a peel top-down when its dihedral angle exceeds π/2: in an
-/// ε-flat 2-2 tetrahedron exactly the two large-angle (opposite) edges pass, in a 1-3-flat
-/// one the three edges at the inner vertex pass, in a regular one none does (acos 1/3).
-[[nodiscard]] inline bool is_top_down(double dihedral) {
-  return dihedral > std::numbers::pi / 2;
-}
-
 /// Options of peel().
 struct PeelOptions {
   PeelOrder order = PeelOrder::TopDown;  ///< which peelable pair goes first
@@ -72,15 +65,18 @@ struct StuckTetrahedron {
 
 /// What PEEL produced.
 struct PeelResult {
-  verify::TriangleComplex surface;      ///< the alive triangles at the end: the reconstruction
-  PeelableComplex remaining;            ///< everything left, stuck tetrahedra included
-  PeelSequence sequence;                ///< order name and steps (point_count, hash, α: caller's)
-  ComplexCounts before;                 ///< counts of the input complex
-  ComplexCounts after;                  ///< counts of `remaining` (χ equal to before's)
-  std::size_t top_down_peels = 0;       ///< steps with is_top_down(dihedral)
-  std::size_t other_peels = 0;          ///< the other steps
-  std::vector<StuckTetrahedron> stuck;  ///< alive tetrahedra at the end, by id
-  std::vector<Edge> leftover_edges;     ///< alive edges on no alive triangle
+  verify::TriangleComplex surface;  ///< the alive triangles at the end: the reconstruction
+  PeelableComplex remaining;        ///< everything left, stuck tetrahedra included
+  PeelSequence sequence;            ///< order name and steps (point_count, hash, α: caller's)
+  ComplexCounts before;             ///< counts of the input complex
+  ComplexCounts after;              ///< counts of `remaining` (χ equal to before's)
+  std::size_t top_down_peels = 0;   ///< steps with is_top_down(dihedral) (dihedral_angle.hpp)
+  std::size_t other_peels = 0;      ///< the other steps
+  /// The smallest dihedral angle (radians) at which a peel happened; empty when nothing was
+  /// peeled. Below π − kFlatAngleThreshold exactly when other_peels > 0.
+  std::optional<double> smallest_peel_dihedral;
+  std::vector<StuckTetrahedron> stuck;      ///< alive tetrahedra at the end, by id
+  std::vector<Edge> leftover_edges;         ///< alive edges on no alive triangle
   std::vector<VertexId> leftover_vertices;  ///< vertices of K on no alive triangle
 };
 

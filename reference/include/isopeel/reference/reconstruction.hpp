@@ -79,6 +79,7 @@ struct PeelReconstruction {
 inline constexpr std::size_t kListedStuckTetrahedra = 20;
 
 /// The peel's numbers: "order", "peels" (all steps), "top_down_peels", "other_peels",
+/// "smallest_peel_dihedral" (radians; null when nothing was peeled),
 /// "stuck_tetrahedra" (how many), "stuck" (the first kListedStuckTetrahedra of them),
 /// "leftover_edges", "leftover_vertices" (how many) and "after_peel" (counts of what is left).
 [[nodiscard]] nlohmann::json to_json(const PeelResult& result);
