@@ -21,7 +21,7 @@ using isopeel::tests::run_command;
 namespace fs = std::filesystem;
 
 fs::path fresh_directory(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("isopeel-peel-command-" + name);
+  fs::path dir = fs::temp_directory_path() / ("isopeel-peel-command-" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
