@@ -19,8 +19,10 @@ isopeel_property_test(generators_properties generators_properties.cpp
 isopeel_property_test(verify_properties verify_properties.cpp
   LIBS isopeel::generators isopeel::verify)
 
-# PEEL's propositions and theorems. peel_support: shared recipes and random peel sequences.
-add_library(isopeel_peel_support STATIC peel_support.cpp)
+# PEEL's propositions and theorems. peel_support: shared recipes and random peel sequences;
+# independent_complex: χ, Betti numbers, peel replay and compatibility written again from the
+# paper's definitions over raw simplex lists, to check the reference against.
+add_library(isopeel_peel_support STATIC peel_support.cpp independent_complex.cpp)
 isopeel_target_defaults(isopeel_peel_support)
 target_link_libraries(isopeel_peel_support PUBLIC isopeel::reference isopeel::generators rapidcheck)
 isopeel_property_test(peel_properties peel_properties.cpp CASES 10 LIBS isopeel_peel_support)

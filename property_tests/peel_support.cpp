@@ -1,6 +1,8 @@
 #include "peel_support.hpp"
 #include <algorithm>
 #include <array>
+#include <queue>
+#include <tuple>
 
 #include <isopeel/reference/sequence_io.hpp>
 
@@ -90,6 +92,83 @@ verify::SimplicialComplex3 alive_simplices(const reference::PeelableComplex& k) 
     if (k.tetrahedron_alive(s)) lists.tetrahedra.push_back(k.tetrahedra()[s]);
   }
   return lists;
+}
+
+std::vector<reference::PeelStep> random_top_down_peel(reference::PeelableComplex& k,
+                                                      const std::vector<Point3>& positions,
+                                                      std::uint64_t seed) {
+  using reference::SimplexId;
+  struct Entry {
+    bool top_down;
+    std::uint64_t key;
+    SimplexId tet;
+    SimplexId edge;
+    double dihedral;
+    bool operator<(const Entry& other) const {
+      return std::tie(top_down, key) < std::tie(other.top_down, other.key);
+    }
+  };
+  std::mt19937_64 engine(seed);
+  std::priority_queue<Entry> worklist;
+  const auto push_if_peelable = [&](SimplexId s, SimplexId e) {
+    if (!reference::is_peelable(k, s, e)) return;
+    const double angle = reference::dihedral_angle_at(positions, k.tetrahedra()[s], k.edges()[e]);
+    worklist.push({reference::is_top_down(angle), engine(), s, e, angle});
+  };
+  for (SimplexId s = 0; s < k.tetrahedra().size(); ++s) {
+    for (const SimplexId e : k.tetrahedron_edges(s)) push_if_peelable(s, e);
+  }
+  std::vector<reference::PeelStep> steps;
+  while (!worklist.empty()) {
+    const Entry c = worklist.top();
+    worklist.pop();
+    if (!reference::is_peelable(k, c.tet, c.edge)) continue;  // stale: its tet was peeled
+    const auto six = k.tetrahedron_edges(c.tet);
+    reference::peel_step(k, c.tet, c.edge);
+    steps.push_back({k.tetrahedra()[c.tet], k.edges()[c.edge], c.dihedral});
+    // Only the other edges of the peeled tet lost triangles: re-examine the tets on them.
+    for (const SimplexId f : six) {
+      if (f == c.edge || !k.edge_alive(f)) continue;
+      for (const SimplexId t : k.edge_triangles(f)) {
+        if (!k.triangle_alive(t)) continue;
+        for (const SimplexId s : k.triangle_tetrahedra(t)) {
+          if (k.tetrahedron_alive(s)) push_if_peelable(s, f);
+        }
+      }
+    }
+  }
+  return steps;
+}
+
+independent::RawComplex raw(const verify::SimplicialComplex3& k) {
+  independent::RawComplex out;
+  out.vertices.assign(k.vertices.begin(), k.vertices.end());
+  out.edges.assign(k.edges.begin(), k.edges.end());
+  out.triangles.assign(k.triangles.begin(), k.triangles.end());
+  out.tetrahedra.assign(k.tetrahedra.begin(), k.tetrahedra.end());
+  for (auto& e : out.edges) std::sort(e.begin(), e.end());
+  for (auto& t : out.triangles) std::sort(t.begin(), t.end());
+  for (auto& s : out.tetrahedra) std::sort(s.begin(), s.end());
+  return out;
+}
+
+std::vector<independent::RawPeel> raw_peels(const std::vector<reference::PeelStep>& steps) {
+  std::vector<independent::RawPeel> out;
+  out.reserve(steps.size());
+  for (const auto& step : steps) {
+    independent::RawPeel p{step.tet, step.edge};
+    std::sort(p.first.begin(), p.first.end());
+    std::sort(p.second.begin(), p.second.end());
+    out.push_back(p);
+  }
+  return out;
+}
+
+std::vector<independent::RawTriangle> sorted_triangles(const verify::TriangleComplex& k) {
+  std::vector<independent::RawTriangle> out(k.triangles.begin(), k.triangles.end());
+  for (auto& t : out) std::sort(t.begin(), t.end());
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 }  // namespace isopeel::property_tests

@@ -22,6 +22,8 @@
 #include <isopeel/verify/complex.hpp>
 #include <isopeel/verify/surface_truth.hpp>
 
+#include "independent_complex.hpp"
+
 namespace isopeel::property_tests {
 
 /// A catalogue surface and a Poisson-disk sample of it dense enough that the measured ε and
@@ -71,7 +73,8 @@ MeasuredSample measure(const DenseRecipe& recipe);
 /// How a random peel sequence chooses among the peelable (tetrahedron, edge) pairs.
 enum class RandomOrder {
   Anything,          ///< uniformly among all peelable pairs
-  TopDownPreferred,  ///< uniformly among the top-down pairs (dihedral > π/2) if any, else all
+  TopDownPreferred,  ///< uniformly among the top-down pairs (reference::is_top_down) if any, else
+                     ///< all
 };
 
 /// Peels `k` (in place) until no tetrahedron is peelable, choosing each step at random as
@@ -89,6 +92,22 @@ reference::PeelSequence as_sequence(const reference::AlphaComplex& k,
 
 /// The alive simplices of `k` as lists, for verify::betti_numbers_mod2.
 verify::SimplicialComplex3 alive_simplices(const reference::PeelableComplex& k);
+
+/// A random top-down peel sequence, a second top-down order beside PEEL's: among the peelable
+/// pairs, every top-down one (reference::is_top_down of its dihedral angle) goes before any
+/// other, and among those of the same kind a random key drawn from `seed` decides (PEEL
+/// decides by the largest angle). Peels `k` in place until no tetrahedron is peelable and
+/// returns the steps. A worklist as in reference::peel: O(T log T).
+std::vector<reference::PeelStep> random_top_down_peel(reference::PeelableComplex& k,
+                                                      const std::vector<Point3>& positions,
+                                                      std::uint64_t seed);
+
+/// The lists of `k` as raw sorted tuples, for the independent checks (independent_complex.hpp).
+independent::RawComplex raw(const verify::SimplicialComplex3& k);
+/// The (tetrahedron, edge) pairs of `steps`, for independent::replay.
+std::vector<independent::RawPeel> raw_peels(const std::vector<reference::PeelStep>& steps);
+/// The triangles of `k`, each sorted, in ascending order.
+std::vector<independent::RawTriangle> sorted_triangles(const verify::TriangleComplex& k);
 
 }  // namespace isopeel::property_tests
 

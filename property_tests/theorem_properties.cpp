@@ -1,9 +1,8 @@
 /// \file theorem_properties.cpp
 /// Theorems 1 and 3 as properties, and the conditions they need shown by what happens
-/// without them: PEEL's output on samples inside the window has the surface's topology;
-/// outside it the diagnosis (measured ε, α and the window of sample_quality.hpp — what
-/// `isopeel conditions` prints) says so; and the counter-examples the paper's conditions
-/// exclude (no top-down preference, off-surface noise) keep showing.
+/// without them: PEEL's output on samples inside the window has the surface's topology; and
+/// the counter-examples the paper's conditions exclude (α below the window, no top-down
+/// preference, off-surface noise) keep showing — searches that fail when no failure is found.
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
@@ -11,9 +10,11 @@
 #include <isopeel/generators/catalog.hpp>
 #include <isopeel/generators/sample_quality.hpp>
 #include <isopeel/generators/sampler.hpp>
+#include <isopeel/reference/flatness.hpp>
 #include <isopeel/reference/reconstruction.hpp>
 #include <isopeel/verify/surface_truth.hpp>
 
+#include "independent_complex.hpp"
 #include "peel_support.hpp"
 
 namespace isopeel::property_tests {
@@ -24,7 +25,7 @@ reference::PeelReconstruction reconstruct(const std::vector<Point3>& points,
                                           std::optional<double> alpha = std::nullopt) {
   reference::ReconstructionOptions options;
   options.alpha_complex.alpha = alpha;
-  options.peel = {order, false};
+  options.peel = {order, true};
   return reference::reconstruct_with_peel(points, options);
 }
 
@@ -33,58 +34,87 @@ bool is_right(const reference::PeelReconstruction& r, const verify::SurfaceTruth
   return r.peel.stuck.empty() && verify::compare_to_truth(r.oriented.report, truth).empty();
 }
 
-void assert_matches_truth(const reference::PeelReconstruction& r,
+/// What Theorems 1 and 3 promise, as far as a mesh shows it: no stuck tetrahedron; every
+/// peel top-down (the proofs: "each peel conducted by the algorithm is also top-down", so
+/// that Prop 7 applies), by PEEL's count and recomputed from the points (flatness.hpp); no
+/// edge or vertex left on no triangle (the output is a surface: such an edge or vertex would
+/// be a 1- or 0-dimensional piece), by PEEL's report and recounted from the simplices left
+/// (independent_complex.hpp); and Σ's invariants (components, χ, boundary loops,
+/// orientability, manifold) in the output's topology report.
+void assert_matches_truth(const std::vector<Point3>& points, const reference::PeelReconstruction& r,
                           const verify::SurfaceTruth& truth) {
   RC_ASSERT(r.peel.stuck.empty());
+  RC_ASSERT(r.peel.other_peels == 0u);
+  RC_ASSERT(reference::top_down_steps(points, r.peel.sequence).all_top_down());
+  RC_ASSERT(r.peel.leftover_edges.empty());
+  RC_ASSERT(r.peel.leftover_vertices.empty());
+  const auto left = raw(alive_simplices(r.peel.remaining));
+  RC_ASSERT(independent::edges_on_no_triangle(left).empty());
+  RC_ASSERT(independent::vertices_on_no_triangle(left).empty());
   const auto mismatches = verify::compare_to_truth(r.oriented.report, truth);
   RC_LOG() << verify::to_string(mismatches) << '\n';
   RC_ASSERT(mismatches.empty());
 }
 
 // Theorem 1 (closed Σ, 6ερ ≤ α ≤ 6ερ + O(ερ)): PEEL's output is a manifold isotopic to Σ —
-// we check what isotopy implies and verify can see: no stuck tetrahedra, a manifold with
-// Σ's components, χ, boundary loops (none) and orientability. The hypothesis is checked on
-// the measured sample (RC_PRE on the window), so the property never passes vacuously on a
-// sample the theorem says nothing about.
+// we check what isotopy implies and verify can see (assert_matches_truth). The hypothesis
+// is checked on the measured sample (RC_PRE on the window), so the property never passes
+// vacuously on a sample the theorem says nothing about.
 RC_GTEST_PROP(Theorem1, ClosedSurfaceInWindowIsReconstructed, ()) {
   const auto recipe = *dense_recipe(/*with_boundary=*/false, /*closed=*/true);
   RC_LOG() << recipe << '\n';
   const auto m = measure(recipe);
   RC_PRE(m.quality.in_window);
-  assert_matches_truth(reconstruct(m.points, reference::PeelOrder::TopDown), m.truth);
+  assert_matches_truth(m.points, reconstruct(m.points, reference::PeelOrder::TopDown), m.truth);
 }
 
 // Theorem 3 (Σ with boundary, 6ερ < α ≤ 6ερ + O(ερ), ε small): PEEL(P, α) is isotopic to Σ,
-// non-orientable Σ (Möbius band, 3-twisted band) included.
+// non-orientable Σ included (the bands need too many points for a property: they are
+// covered by the fixed-seed Theorem3/PeelInWindow tests).
 RC_GTEST_PROP(Theorem3, SurfaceWithBoundaryInWindowIsReconstructed, ()) {
   const auto recipe = *dense_recipe(/*with_boundary=*/true, /*closed=*/false);
   RC_LOG() << recipe << '\n';
   const auto m = measure(recipe);
   RC_PRE(m.quality.in_window);
-  assert_matches_truth(reconstruct(m.points, reference::PeelOrder::TopDown), m.truth);
+  assert_matches_truth(m.points, reconstruct(m.points, reference::PeelOrder::TopDown), m.truth);
 }
 
-// Outside the window the theorems promise nothing; what must hold is the diagnosis. With α
-// scaled below 6ερ (factor < 1 of the measured 6ερ) or above ρ/2, the measured verdict is
-// "outside"; what PEEL then does is recorded (classified), not asserted.
-RC_GTEST_PROP(Theorem3, OutsideWindowIsDiagnosedAndOutcomeRecorded, (bool too_large)) {
-  const auto recipe = *dense_recipe(/*with_boundary=*/true, /*closed=*/false);
-  const auto surface = generators::make_surface(recipe.spec);
-  generators::SamplerOptions sampler;
-  sampler.n = recipe.points / 4;  // also sparser than the dense recipe
-  sampler.seed = recipe.seed;
-  const auto points = generators::sample(*surface, sampler).points;
-  const auto at_default = generators::measure_sample(*surface, points);
-  generators::QualityOptions options;
-  options.alpha =
-      too_large ? 0.75 * surface->reach_lower_bound() : 0.5 * at_default.six_epsilon_rho;
-  const auto q = generators::measure_sample(*surface, points, options);
-  RC_ASSERT(!q.in_window);
-  const auto r = reconstruct(points, reference::PeelOrder::TopDown, q.alpha);
-  const bool correct = is_right(r, surface->truth());
-  RC_CLASSIFY(too_large, "alpha above rho/2");
-  RC_CLASSIFY(correct, "topology right anyway");
-  RC_CLASSIFY(!r.peel.stuck.empty(), "stuck");
+// Counter-example for the lower end of the window (6ερ < α, Theorems 1 and 3): with α below
+// the measured coverage radius ερ, the α-balls leave a point of Σ uncovered (the one that
+// measured ε) and PEEL's output has holes or loose pieces. The regime: Poisson-disk samples
+// of the cap and the open cylinder at a quarter of the dense recipes' counts, α = ερ/2
+// (kAlphaFraction = 1/12 of the measured 6ερ; asserted outside the window first, the
+// diagnosis of sample_quality.hpp that `isopeel conditions` prints). A search, not a
+// property: among a few such samples at least one whose output is wrong (stuck tets, or
+// compare_to_truth finds a mismatch). Fails if the phenomenon disappears. Recorded in trials
+// (docs/theorem_conditions.md): at α = 1.5ερ (¼ of 6ερ) all six samples were still right —
+// the window's lower end is conservative —, on the cap at 2500 points the output was right
+// down to α ≈ 1.16ερ and wrong from α ≈ ερ. Above the window (α > ρ/2) no counter-example
+// is claimed: none is searched for here.
+TEST(CounterExamples, AlphaBelowTheWindowBreaksTheTopology) {
+  constexpr double kAlphaFraction = 1.0 / 12.0;
+  int found = 0;
+  int tried = 0;
+  for (const auto& [spec, n] : {std::pair{"cap", 2500}, std::pair{"cylinder", 10000}}) {
+    const auto surface = generators::make_surface(spec);
+    for (std::uint64_t seed = 1; seed <= 3 && found == 0; ++seed) {
+      generators::SamplerOptions sampler;
+      sampler.n = static_cast<std::size_t>(n);
+      sampler.seed = seed;
+      const auto points = generators::sample(*surface, sampler).points;
+      generators::QualityOptions options;
+      options.alpha = kAlphaFraction * generators::measure_sample(*surface, points).six_epsilon_rho;
+      const auto q = generators::measure_sample(*surface, points, options);
+      ASSERT_FALSE(q.in_window) << spec << " seed " << seed;
+      ++tried;
+      if (!is_right(reconstruct(points, reference::PeelOrder::TopDown, q.alpha),
+                    surface->truth())) {
+        ++found;
+      }
+    }
+  }
+  EXPECT_GT(found, 0) << "no wrong output among " << tried << " samples with α = " << kAlphaFraction
+                      << " × 6ερ";
 }
 
 // Counter-example the top-down rule exists for (§3.3, and measured by the prototype of the
