@@ -64,3 +64,34 @@ isopeel_gtest(fuzz_replay_tests LABELS robustness SOURCES
   LIBS isopeel::verify isopeel::reference)
 target_compile_definitions(fuzz_replay_tests PRIVATE
   ISOPEEL_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")
+
+# The docs' theorem → test map stays true: every `Suite.Name` cited in these documents is a
+# test one of the test executables lists (doc_test_names.cmake; fails naming the missing ones).
+set(_cited_docs theorem_conditions peel sequences property_campaigns surfaces)
+list(TRANSFORM _cited_docs PREPEND "${PROJECT_SOURCE_DIR}/docs/")
+list(TRANSFORM _cited_docs APPEND ".md")
+set(_test_executables "")
+foreach(_target core_tests verify_tests verify_io_tests verify_cgal_data_tests generators_tests
+                reference_tests audit_unit_tests generators_properties verify_properties
+                peel_properties theorem_properties cli_tests exit_status_tests audit_tests
+                robustness_tests fuzz_replay_tests)
+  if(TARGET ${_target})
+    list(APPEND _test_executables "$<TARGET_FILE:${_target}>")
+  endif()
+endforeach()
+list(JOIN _cited_docs "|" _cited_docs_arg)  # "|": a ";" would split the argument
+list(JOIN _test_executables "|" _test_executables_arg)
+add_test(NAME DocTestNames.EveryCitedTestExists
+         COMMAND ${CMAKE_COMMAND} "-DDOCS=${_cited_docs_arg}"
+                 "-DEXECUTABLES=${_test_executables_arg}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/doc_test_names.cmake)
+set_tests_properties(DocTestNames.EveryCitedTestExists PROPERTIES LABELS docs)
+# The check can fail: a fixture citing a test that does not exist must be refused.
+add_test(NAME DocTestNames.FailsOnAMissingTest
+         COMMAND ${CMAKE_COMMAND}
+                 "-DDOCS=${CMAKE_CURRENT_SOURCE_DIR}/doc_test_names/cites_a_missing_test.md"
+                 "-DEXECUTABLES=$<TARGET_FILE:cli_tests>"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/doc_test_names.cmake)
+set_tests_properties(DocTestNames.FailsOnAMissingTest PROPERTIES LABELS docs
+                     PASS_REGULAR_EXPRESSION "no test executable lists:.*NoSuchSuite\\.NoSuchTest"
+                     FAIL_REGULAR_EXPRESSION "PeelCommand\\.JsonReports")
