@@ -2,6 +2,7 @@
 # Dependency rule: isopeel::core, OpenMesh, Boost.Graph and nlohmann_json only; never
 # isopeel::reference.
 isopeel_library(verify SOURCES
+  src/boundary_invariants.cpp
   src/classification.cpp
   src/closure.cpp
   src/complex_analysis.cpp
@@ -37,6 +38,7 @@ target_link_libraries(isopeel_verify PUBLIC isopeel::core OpenMeshCore Boost::he
 
 if(ISOPEEL_BUILD_TESTS)
   isopeel_gtest(verify_tests LABELS verify SOURCES
+    tests/boundary_invariants_test.cpp
     tests/classification_test.cpp
     tests/closure_test.cpp
     tests/topology_test.cpp

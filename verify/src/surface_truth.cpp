@@ -15,7 +15,14 @@ nlohmann::json to_json(const SurfaceTruth& truth) {
   if (truth.genus) j["genus"] = *truth.genus;
   if (truth.crosscaps) j["crosscaps"] = *truth.crosscaps;
   j["classification"] = truth.classification;
-  if (truth.boundary_linking_number) j["boundary_linking_number"] = *truth.boundary_linking_number;
+  j["boundary_knot_determinants"] = truth.boundary_knot_determinants;
+  nlohmann::json linking = nlohmann::json::array();
+  for (const LinkingNumber& l : truth.boundary_linking_numbers) {
+    linking.push_back({{"loops", {l.loops[0], l.loops[1]}},
+                       {"linking_number", l.linking_number},
+                       {"signed", l.is_signed}});
+  }
+  j["boundary_linking_numbers"] = linking;
   if (truth.boundary_knot) j["boundary_knot"] = *truth.boundary_knot;
   return j;
 }

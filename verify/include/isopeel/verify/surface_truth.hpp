@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <isopeel/verify/expectation.hpp>
+#include <isopeel/verify/linking_number.hpp>
 #include <isopeel/verify/topology.hpp>
 
 namespace isopeel::verify {
@@ -25,9 +26,14 @@ struct SurfaceTruth {
   std::optional<long> crosscaps;  ///< non-orientable only: k = 2 − χ − b
   /// surface_name(orientable, g or k, b), e.g. "Möbius band".
   std::string classification;
-  /// Bands with an even number k of half-twists: linking number k/2 of the two boundary
-  /// loops, both oriented along the core (direction of increasing angle).
-  std::optional<long> boundary_linking_number;
+  /// The knot determinant |Δ(−1)| of each boundary loop, one per loop (compared as a
+  /// multiset: the loops of Σ have no order): 1 for an unknot, |k| for the T(2,k) boundary of
+  /// a band with an odd number k of half-twists.
+  std::vector<long> boundary_knot_determinants{};
+  /// The linking number of every pair of boundary loops (indices into the determinants),
+  /// signed with the loops oriented as the boundary of an orientation of Σ when Σ is
+  /// orientable (is_signed), else |lk|.
+  std::vector<LinkingNumber> boundary_linking_numbers{};
   /// Bands with an odd number k of half-twists: the knot type of the single boundary loop,
   /// "unknot" (k = ±1), "trefoil" (k = ±3), else "torus knot T(2,k)".
   std::optional<std::string> boundary_knot;
@@ -44,7 +50,8 @@ struct SurfaceTruth {
 /// The truth as JSON with the keys `isopeel verify --json` prints for the whole complex:
 /// "components", "euler_characteristic", "boundary_loops", "orientable", "manifold" (always
 /// true: every catalogue surface is a 2-manifold), "genus" and "crosscaps" (each only when
-/// defined, as verify does), "classification"; plus "boundary_linking_number" /
+/// defined, as verify does), "classification", "boundary_knot_determinants" and
+/// "boundary_linking_numbers" (as to_json(const BoundaryInvariants&) writes them), and
 /// "boundary_knot" when defined.
 [[nodiscard]] nlohmann::json to_json(const SurfaceTruth& truth);
 
