@@ -191,10 +191,14 @@ std::unique_ptr<Surface> band(SpecParameters& p, std::optional<long> fixed_twist
   }
   const bool odd = k % 2 != 0;
   d.truth = odd ? connected_surface_truth(false, 1, 1) : connected_surface_truth(true, 0, 2);
+  // docs/surfaces.md, "Boundary invariants": the boundary of an odd band is T(2,k), of
+  // determinant |k|; an even band's two boundary circles, oriented as the boundary of the
+  // chart's orientation (opposite directions in t), have linking number +k/2.
   if (odd) {
     d.truth.boundary_knot = knot_name(k);
+    d.truth.boundary_knot_determinants = {std::abs(k)};
   } else {
-    d.truth.boundary_linking_number = k / 2;
+    d.truth.boundary_linking_numbers = {{{0, 1}, k / 2, true}};
   }
   d.domain = {0.0, 2.0 * pi, -w, w, odd ? USides::Twisted : USides::Periodic, false, false, false};
   const double half = static_cast<double>(k) / 2.0;

@@ -19,6 +19,13 @@ verify::SurfaceTruth connected_surface_truth(bool orientable, long genus_or_cros
     truth.euler_characteristic = 2 - genus_or_crosscaps - boundary_loops;
   }
   truth.classification = verify::surface_name(orientable, genus_or_crosscaps, boundary_loops);
+  const auto b = static_cast<std::size_t>(boundary_loops);
+  truth.boundary_knot_determinants.assign(b, 1);
+  for (std::size_t i = 0; i < b; ++i) {
+    for (std::size_t j = i + 1; j < b; ++j) {
+      truth.boundary_linking_numbers.push_back({{i, j}, 0, orientable});
+    }
+  }
   return truth;
 }
 

@@ -123,7 +123,10 @@ TEST(Catalog, TruthJsonMatchesVerifyKeys) {
   EXPECT_EQ(j.at("classification"), "Möbius band");
   EXPECT_EQ(j.at("boundary_knot"), "unknot");
   EXPECT_EQ(to_json(make_surface("band:twists=3")->truth()).at("boundary_knot"), "trefoil");
-  EXPECT_EQ(to_json(make_surface("band:twists=4")->truth()).at("boundary_linking_number"), 2);
+  EXPECT_EQ(to_json(make_surface("band:twists=3")->truth()).at("boundary_knot_determinants"),
+            nlohmann::json::parse("[3]"));
+  EXPECT_EQ(to_json(make_surface("band:twists=4")->truth()).at("boundary_linking_numbers"),
+            nlohmann::json::parse(R"([{"loops": [0, 1], "linking_number": 2, "signed": true}])"));
 }
 
 }  // namespace

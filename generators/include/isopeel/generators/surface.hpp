@@ -22,7 +22,10 @@ namespace isopeel::generators {
 
 /// Builds the truth of a connected surface from orientability, g or k, and b; χ follows from
 /// the classification (χ = 2 − 2g − b orientable, 2 − k − b non-orientable) and the name
-/// from verify::surface_name. \pre genus_or_crosscaps ≥ 0 (≥ 1 if non-orientable), b ≥ 0.
+/// from verify::surface_name. The b boundary loops are unlinked unknots: determinants 1 and
+/// every pair lk = 0 (signed when orientable), true of every catalogue surface but the bands
+/// (docs/surfaces.md, "Boundary invariants"). \pre genus_or_crosscaps ≥ 0 (≥ 1 if non-orientable),
+/// b ≥ 0.
 [[nodiscard]] verify::SurfaceTruth connected_surface_truth(bool orientable, long genus_or_crosscaps,
                                                            long boundary_loops);
 
