@@ -19,6 +19,7 @@ target_link_libraries(isopeel_generators PUBLIC isopeel::core isopeel::verify Ei
 
 if(ISOPEEL_BUILD_TESTS)
   isopeel_gtest(generators_tests LABELS generators SOURCES
+    tests/boundary_truth_test.cpp
     tests/catalog_test.cpp
     tests/geometry_test.cpp
     tests/sampler_test.cpp
