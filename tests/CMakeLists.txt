@@ -12,6 +12,7 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/cli_config.hpp
 isopeel_gtest(cli_tests LABELS cli SOURCES
   cli_runner.cpp
   cli_basics_test.cpp
+  cli_boundary_invariants_test.cpp
   LIBS isopeel::verify)
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(cli_tests isopeel)

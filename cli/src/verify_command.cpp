@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <isopeel/core/errors.hpp>
+#include <isopeel/verify/boundary_invariants.hpp>
 #include <isopeel/verify/expectation.hpp>
 #include <isopeel/verify/mesh_reader.hpp>
 #include <isopeel/verify/polygon_mesh.hpp>
@@ -31,7 +32,9 @@ struct VerifyArguments {
   bool merge_coincident = false;
 };
 
-/// The full report of one file: topology plus the reader's counts.
+/// The full report of one file: topology, the boundary invariants (knot determinants and
+/// linking numbers of the boundary loops, verify/boundary_invariants.hpp) and the reader's
+/// counts.
 nlohmann::json report_of(const std::string& file, bool merge_coincident) {
   const verify::PolygonMesh mesh = verify::read_polygon_mesh(file);
   const verify::TriangulatedMesh triangulated = verify::to_triangle_complex(mesh, merge_coincident);
@@ -44,6 +47,7 @@ nlohmann::json report_of(const std::string& file, bool merge_coincident) {
   // file face, not per fan triangle); topology() adds any degenerate triangle it still sees.
   j["degenerate_faces"] =
       j["degenerate_faces"].get<long>() + static_cast<long>(triangulated.degenerate_faces);
+  j.update(verify::to_json(verify::boundary_invariants(triangulated)));
   return j;
 }
 
@@ -61,6 +65,18 @@ void print_table(std::ostream& out, const nlohmann::json& r) {
   for (const std::string& key : verify::topology_report_keys()) {
     if (!r.contains(key) || key == "classification" || !r[key].is_primitive()) continue;
     out << "  " << std::left << std::setw(24) << key << text_of(r[key]) << '\n';
+  }
+  out << "  " << std::left << std::setw(24) << "knot determinants"
+      << text_of(r["boundary_knot_determinants"]) << '\n';
+  for (const auto& l : r["boundary_linking_numbers"]) {
+    out << "  linking number of loops " << l["loops"][0] << " and " << l["loops"][1] << ": "
+        << l["linking_number"]
+        << (l["signed"].get<bool>() ? "" : " (absolute value: the orientations are not determined)")
+        << '\n';
+  }
+  for (const auto& n : r["boundary_invariants"]["not_applicable"]) {
+    out << "  boundary loop " << n["loop"] << ": invariants not applicable ("
+        << n["reason"].get<std::string>() << ")\n";
   }
   if (r["per_component"].size() > 1) {
     std::size_t i = 0;

@@ -89,7 +89,9 @@ const std::vector<std::string>& topology_report_keys() {
                                              "per_component",
                                              "coincident_vertices",
                                              "polygons_triangulated",
-                                             "collapsed_triangles"};
+                                             "collapsed_triangles",
+                                             "boundary_knot_determinants",
+                                             "boundary_linking_numbers"};
   return keys;
 }
 

@@ -50,7 +50,9 @@ struct Mismatch {
 
 /// The keys of the topology report (to_json(const TopologyReport&)), including the reader's
 /// "coincident_vertices", "polygons_triangulated" and "collapsed_triangles" that
-/// `isopeel verify --json` adds (verify/polygon_mesh.hpp: TriangulatedMesh).
+/// `isopeel verify --json` adds (verify/polygon_mesh.hpp: TriangulatedMesh), and its boundary
+/// invariants "boundary_knot_determinants" and "boundary_linking_numbers"
+/// (verify/boundary_invariants.hpp; compared as JSON values, in the report's loop order).
 [[nodiscard]] const std::vector<std::string>& topology_report_keys();
 
 }  // namespace isopeel::verify
