@@ -66,15 +66,30 @@ void print_table(std::ostream& out, const nlohmann::json& r) {
     if (!r.contains(key) || key == "classification" || !r[key].is_primitive()) continue;
     out << "  " << std::left << std::setw(24) << key << text_of(r[key]) << '\n';
   }
+  // The boundary invariants: listed in full for a few loops, counted for many (a soup).
+  constexpr std::size_t kListed = 32;
+  const auto& determinants = r["boundary_knot_determinants"];
   out << "  " << std::left << std::setw(24) << "knot determinants"
-      << text_of(r["boundary_knot_determinants"]) << '\n';
-  for (const auto& l : r["boundary_linking_numbers"]) {
+      << (determinants.size() <= kListed
+              ? text_of(determinants)
+              : std::to_string(determinants.size()) + " loops (see --json)")
+      << '\n';
+  const auto& linking = r["boundary_linking_numbers"];
+  for (const auto& l : linking) {
+    if (linking.size() > kListed && l["linking_number"] == 0) continue;
     out << "  linking number of loops " << l["loops"][0] << " and " << l["loops"][1] << ": "
         << l["linking_number"]
         << (l["signed"].get<bool>() ? "" : " (absolute value: the orientations are not determined)")
         << '\n';
   }
-  for (const auto& n : r["boundary_invariants"]["not_applicable"]) {
+  if (linking.size() > kListed) out << "  (other pairs of loops: linking number 0)\n";
+  const auto& not_applicable = r["boundary_invariants"]["not_applicable"];
+  for (const auto& n : not_applicable) {
+    if (not_applicable.size() > kListed) {
+      out << "  " << not_applicable.size() << " boundary loops without invariants, e.g. loop "
+          << n["loop"] << ": " << n["reason"].get<std::string>() << '\n';
+      break;
+    }
     out << "  boundary loop " << n["loop"] << ": invariants not applicable ("
         << n["reason"].get<std::string>() << ")\n";
   }

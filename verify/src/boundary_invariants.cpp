@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <numeric>
 #include <stdexcept>
 #include <utility>
@@ -568,21 +569,27 @@ BoundaryInvariants boundary_invariants(const TriangleMesh& mesh) {
     invariant.knot_determinant =
         knot_determinant(l, loops, segments, first, *diagram, invariant.self_crossings);
   }
-  // Linking numbers: half the signed crossings between two loops.
-  std::vector<std::vector<long>> crossing_sum(loops.size(), std::vector<long>(loops.size(), 0));
+  // Linking numbers: half the signed crossings between two loops (sparse: only pairs that
+  // cross are stored, a triangle soup has as many loops as triangles).
+  if (loops.size() > kMaxLinkedLoops) {
+    result.linking_omitted = true;
+    return result;
+  }
+  std::map<std::pair<std::size_t, std::size_t>, long> crossing_sum;
   for (const Crossing& c : diagram->crossings) {
     const std::size_t a = segments[c.over].loop, b = segments[c.under].loop;
-    if (a == b) continue;
-    crossing_sum[std::min(a, b)][std::max(a, b)] += c.sign;
+    if (a != b) crossing_sum[{std::min(a, b), std::max(a, b)}] += c.sign;
   }
   for (std::size_t a = 0; a < loops.size(); ++a) {
     for (std::size_t b = a + 1; b < loops.size(); ++b) {
-      if (crossing_sum[a][b] % 2 != 0) {
+      const auto it = crossing_sum.find({a, b});
+      const long sum = it == crossing_sum.end() ? 0 : it->second;
+      if (sum % 2 != 0) {
         throw std::logic_error("boundary_invariants: odd crossing sum between two loops");
       }
       const bool is_signed =
           loops[a].oriented && loops[b].oriented && loops[a].component == loops[b].component;
-      const long lk = crossing_sum[a][b] / 2;
+      const long lk = sum / 2;
       result.linking.push_back(
           {{loops[a].index, loops[b].index}, is_signed ? lk : std::abs(lk), is_signed});
     }
@@ -614,6 +621,7 @@ nlohmann::json to_json(const BoundaryInvariants& invariants) {
   j["boundary_invariants"] = {
       {"projection_attempts", invariants.projection_attempts},
       {"direction", invariants.direction ? nlohmann::json(*invariants.direction) : nullptr},
+      {"linking_omitted", invariants.linking_omitted},
       {"not_applicable", not_applicable}};
   return j;
 }

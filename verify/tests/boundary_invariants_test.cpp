@@ -241,6 +241,26 @@ TEST(BoundaryInvariants, TouchingLoopsGiveUp) {
   EXPECT_TRUE(r.linking.empty());
 }
 
+// 300 separate triangles (a soup): 300 unknotted loops, more than kMaxLinkedLoops, so the
+// 44,850 pairs are not listed.
+TEST(BoundaryInvariants, SoupOmitsTheLinkingList) {
+  TriangleMesh soup;
+  for (int i = 0; i < 300; ++i) {
+    const double x = 3.0 * i;
+    soup.positions.push_back({x, 0.0, 0.0});
+    soup.positions.push_back({x + 1.0, 0.0, 0.0});
+    soup.positions.push_back({x, 1.0, 0.5});
+    const auto v = static_cast<VertexId>(3 * i);
+    soup.complex.triangles.push_back({v, v + 1, v + 2});
+  }
+  soup.complex.vertex_count = soup.positions.size();
+  const auto r = boundary_invariants(soup);
+  EXPECT_EQ(r.loops.size(), 300U);
+  EXPECT_EQ(determinants(r), std::vector<long>(300, 1));
+  EXPECT_TRUE(r.linking_omitted);
+  EXPECT_TRUE(r.linking.empty());
+}
+
 TEST(BoundaryInvariants, NonFiniteCoordinateIsAnInputError) {
   auto mesh = disk(5);
   mesh.positions[2][1] = std::nan("");

@@ -38,8 +38,12 @@ struct BoundaryInvariants {
   /// The boundary loops, ordered by their smallest vertex id, ascending (independent of the
   /// order of the faces and of the order of the vertices within each face).
   std::vector<LoopInvariant> loops;
-  /// One entry per pair i < j of loops that both have invariants, in lexicographic order.
+  /// One entry per pair i < j of loops that both have invariants, in lexicographic order;
+  /// empty when more than kMaxLinkedLoops loops have invariants (`linking_omitted`).
   std::vector<LinkingNumber> linking;
+  /// More than kMaxLinkedLoops loops (e.g. a triangle soup, one loop per triangle): the
+  /// quadratic list of pairs is not built.
+  bool linking_omitted = false;
   /// Projection directions tried (1 when the first was generic; 0 when no loop is a simple
   /// cycle, so that nothing was projected).
   int projection_attempts = 0;
@@ -54,6 +58,9 @@ struct BoundaryInvariants {
 /// applicable" (this happens when no projection can be generic, e.g. two loops that touch or
 /// a loop through the same point twice).
 inline constexpr int kMaxProjectionAttempts = 12;
+
+/// Above this many loops with invariants, no linking numbers are listed (32,640 pairs at most).
+inline constexpr std::size_t kMaxLinkedLoops = 256;
 
 /// The knot determinant of every boundary loop that is a simple cycle (every vertex on it has
 /// exactly two boundary edges) and the linking number of every pair of such loops.
@@ -86,7 +93,7 @@ inline constexpr int kMaxProjectionAttempts = 12;
 /// bounding boxes overlap in the sweep's u range (found by a sweep over the projected segments
 /// sorted by their smallest u, typically O(n) for a sampled curve), and c_i self-crossings of
 /// loop i (Bareiss, big integers); plus orient_consistently(), O(F log F). A loop of 10⁴
-/// edges takes milliseconds (bench/topology_bench.cpp).
+/// edges (a T(2,5) band boundary) takes about 15 ms in release (bench/topology_bench.cpp).
 /// \throws InputError if a position of a vertex of a face is not finite, or as topology().
 [[nodiscard]] BoundaryInvariants boundary_invariants(const TriangleMesh& mesh);
 
@@ -94,7 +101,7 @@ inline constexpr int kMaxProjectionAttempts = 12;
 /// determinants in the order of `loops`, null when not applicable) and
 /// "boundary_linking_numbers" (a list of {"loops": [i, j], "linking_number": L, "signed": b});
 /// plus "boundary_invariants" with the details: "projection_attempts", "direction" (null if
-/// none), and "not_applicable" (a list of {"loop": i, "reason": text}).
+/// none), "linking_omitted", and "not_applicable" (a list of {"loop": i, "reason": text}).
 [[nodiscard]] nlohmann::json to_json(const BoundaryInvariants& invariants);
 
 /// Where the invariants differ from the truth of Σ:
