@@ -3,14 +3,19 @@
 /// process: a 1600 × 1600 quad grid glued into an annulus, one quad in every 40 × 40 block
 /// removed (1600 holes). Two labellings: grid order (cache friendly, as a mesher writes
 /// it) and vertices and faces randomly permuted (worst case for memory locality).
+/// boundary_invariants() on bands with 10⁴-edge boundary loops: 5 half-twists (one T(2,5) loop
+/// of 10⁴ edges, determinant 5) and 4 half-twists (two loops of 10⁴ edges, lk = 2).
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
 
 #include <benchmark/benchmark.h>
 
+#include <isopeel/verify/boundary_invariants.hpp>
 #include <isopeel/verify/orientation.hpp>
 #include <isopeel/verify/topology.hpp>
 
@@ -92,6 +97,55 @@ BENCHMARK(bm_orient_consistently)
     ->ArgName("shuffled")
     ->Arg(0)
     ->Arg(1)
+    ->Unit(benchmark::kMillisecond);
+
+/// The catalogue's band ((1 + s cos(kt/2)) cos t, (1 + s cos(kt/2)) sin t, s sin(kt/2)),
+/// |s| ≤ 0.3, as a strip of n quads: boundary loops of 2n edges (k odd) or n edges each.
+isopeel::verify::TriangleMesh band(int k, int n) {
+  isopeel::verify::TriangleMesh mesh;
+  const double half = k / 2.0;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2.0 * std::numbers::pi * i / n;
+    for (const double s : {-0.3, 0.3}) {
+      const double radial = 1.0 + s * std::cos(half * t);
+      mesh.positions.push_back(
+          {radial * std::cos(t), radial * std::sin(t), s * std::sin(half * t)});
+    }
+  }
+  mesh.complex.vertex_count = mesh.positions.size();
+  for (int i = 0; i < n; ++i) {
+    const auto j = static_cast<VertexId>((i + 1) % n);
+    const auto lo = static_cast<VertexId>(2 * i);
+    const bool swap = k % 2 != 0 && i == n - 1;
+    const VertexId lo_j = swap ? 2 * j + 1 : 2 * j;
+    const VertexId hi_j = swap ? 2 * j : 2 * j + 1;
+    mesh.complex.triangles.push_back({lo, lo_j, hi_j});
+    mesh.complex.triangles.push_back({lo, hi_j, lo + 1});
+  }
+  return mesh;
+}
+
+void bm_boundary_invariants(benchmark::State& state) {
+  const int k = static_cast<int>(state.range(0));
+  const auto mesh = band(k, k % 2 != 0 ? 5000 : 10000);
+  long value = 0;
+  for (auto _ : state) {
+    const auto r = isopeel::verify::boundary_invariants(mesh);
+    value =
+        k % 2 != 0 ? r.loops.at(0).knot_determinant.value_or(-1) : r.linking.at(0).linking_number;
+    benchmark::DoNotOptimize(value);
+  }
+  if (value != (k % 2 != 0 ? k : k / 2)) {
+    static std::string message;  // SkipWithError keeps the pointer
+    message = "invariant " + std::to_string(value) + " for " + std::to_string(k) + " twists";
+    state.SkipWithError(message.c_str());
+  }
+  state.counters["boundary edges"] = 10000.0 * (k % 2 != 0 ? 1.0 : 2.0);
+}
+BENCHMARK(bm_boundary_invariants)
+    ->ArgName("half_twists")
+    ->Arg(5)
+    ->Arg(4)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
