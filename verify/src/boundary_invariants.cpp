@@ -93,8 +93,8 @@ class Projection {
   [[nodiscard]] int orient(VertexId a, VertexId b, VertexId c) const {
     const Point3 &pa = positions_[a], &pb = positions_[b], &pc = positions_[c];
     return exact_sign([&]<class T>() -> T {
-      const auto A = lifted<T>(pa);
-      return det(minus(lifted<T>(pb), A), minus(lifted<T>(pc), A), lifted<T>(d_));
+      const auto origin = lifted<T>(pa);
+      return det(minus(lifted<T>(pb), origin), minus(lifted<T>(pc), origin), lifted<T>(d_));
     });
   }
 
@@ -136,11 +136,11 @@ class Projection {
                                 bool with_direction) const {
     const Point3 &pa = positions_[a], &pb = positions_[b], &pc = positions_[c], &pe = positions_[e];
     return exact_sign([&]<class T>() -> T {
-      const auto A = lifted<T>(pa);
-      const auto C = lifted<T>(pc);
-      const auto u1 = minus(lifted<T>(pb), A);
-      const auto u2 = minus(lifted<T>(pe), C);
-      return det(u1, u2, with_direction ? lifted<T>(d_) : minus(C, A));
+      const auto a_point = lifted<T>(pa);
+      const auto c_point = lifted<T>(pc);
+      const auto u1 = minus(lifted<T>(pb), a_point);
+      const auto u2 = minus(lifted<T>(pe), c_point);
+      return det(u1, u2, with_direction ? lifted<T>(d_) : minus(c_point, a_point));
     });
   }
 
@@ -705,6 +705,7 @@ std::vector<Mismatch> compare_invariants_to_truth(const BoundaryInvariants& foun
     } else {
       const auto values = [](const std::vector<LinkingNumber>& list) {
         std::vector<long> v;
+        v.reserve(list.size());
         for (const auto& l : list) v.push_back(std::abs(l.linking_number));
         std::sort(v.begin(), v.end());
         return v;
