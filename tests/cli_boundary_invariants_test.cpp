@@ -15,8 +15,7 @@ using isopeel::tests::run_command;
 namespace {
 
 std::string band_mesh(int twists) {
-  const std::string path =
-      ::testing::TempDir() + "isopeel_cli_band_" + std::to_string(twists) + ".off";
+  std::string path = ::testing::TempDir() + "isopeel_cli_band_" + std::to_string(twists) + ".off";
   const auto r =
       run_command(isopeel_executable() + " sample band:twists=" + std::to_string(twists) +
                   " --mesh -o '" + path + "'");

@@ -213,6 +213,19 @@ TEST(BoundaryInvariants, DegenerateProjectionIsRetried) {
   EXPECT_FALSE(r.linking[0].is_signed);
 }
 
+// The same vertex with y moved by one unit in the last place: its projection misses the edge by
+// about 10⁻¹⁵, within the floating-point filter's error bound (about 10⁻¹⁴ here), so the exact
+// evaluation decides: the first projection is generic.
+TEST(BoundaryInvariants, OneUlpFromDegenerateIsDecidedExactly) {
+  TriangleMesh mesh;
+  mesh.positions = {{0, 0, 0}, {2, 0, 0}, {1, -2, 0}, {3, std::nextafter(3.0, 4.0), 7},
+                    {6, 3, 7}, {3, 6, 8}};
+  mesh.complex = {6, {{0, 1, 2}, {3, 4, 5}}};
+  const auto r = boundary_invariants(mesh);
+  EXPECT_EQ(r.projection_attempts, 1);
+  EXPECT_EQ(determinants(r), (std::vector<long>{1, 1}));
+}
+
 // Two triangles sharing only vertex 0 (a bowtie): vertex 0 has 4 boundary edges, so the one
 // boundary loop is not a simple cycle.
 TEST(BoundaryInvariants, PinchedLoopIsNotApplicable) {
