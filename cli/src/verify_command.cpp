@@ -154,7 +154,9 @@ void add_verify_command(CLI::App& app, CommandContext& context) {
       "verify",
       "Report the topology of meshes (OFF, PLY, OBJ, STL) read as raw indexed faces: V, E, F, "
       "Euler characteristic, boundary loops, orientability (non-orientable and non-manifold "
-      "input included), genus or crosscaps, and the surface's name; optionally compare with "
+      "input included), genus or crosscaps, the surface's name, and the knot determinant of "
+      "each boundary loop and the linking number of each pair of loops (exact, from one "
+      "generic projection of the coordinates); optionally compare with "
       "an expectation. Exit 0 all as expected, 1 a mismatch, 2 an unreadable file or bad "
       "option.");
   cmd->add_option("files", args->files, "mesh files")->required();
