@@ -22,11 +22,14 @@ using BigInteger = boost::multiprecision::number<boost::multiprecision::cpp_int_
 
 /// A double v with a bound e on its distance to the exact value of the expression it was
 /// computed for: |exact − v| ≤ e. Each operation adds the rounding error of its result
-/// (≤ u·|result| + η, u = 2⁻⁵³ the unit roundoff and η = 2⁻¹⁰⁷⁴ the underflow step) to the
+/// (≤ u·|result| for round-to-nearest, u = 2⁻⁵³) and, for a product, the underflow losses (≤ η
+/// = 2⁻¹⁰⁷⁴ for each of the result and the three error products, bounded by 4η) to the
 /// propagated errors (first-order terms and their product, so the bound is not first-order
-/// only), and the bound's own computation is rounded up by the factor (1 + 4u) (a running
-/// error analysis, Higham, Accuracy and Stability of Numerical Algorithms, §3.3). Any
-/// overflow makes v or e non-finite, and the sign undecided.
+/// only). The bound's own evaluation rounds at most 7 times (each by a factor ≥ 1 − u), so it
+/// is multiplied by 1 + 16u, and (1 − u)⁷(1 + 16u) > 1 keeps it an upper bound (a running
+/// error analysis, Higham, Accuracy and Stability of Numerical Algorithms, §3.3). Sums and
+/// differences of doubles do not underflow. Any overflow makes v or e non-finite, and the
+/// sign undecided.
 struct Filtered {
   double v = 0.0;
   double e = 0.0;
@@ -38,25 +41,25 @@ struct Filtered {
 
   static constexpr double kUnit = std::numeric_limits<double>::epsilon() / 2.0;
   static constexpr double kUnderflow = std::numeric_limits<double>::denorm_min();
-  static constexpr double kRoundUp = 1.0 + 4.0 * kUnit;
+  static constexpr double kRoundUp = 1.0 + 16.0 * kUnit;
 
   friend Filtered operator+(const Filtered& a, const Filtered& b) {
     Filtered r;
     r.v = a.v + b.v;
-    r.e = (a.e + b.e + kUnit * std::abs(r.v) + kUnderflow) * kRoundUp;
+    r.e = (a.e + b.e + kUnit * std::abs(r.v)) * kRoundUp;
     return r;
   }
   friend Filtered operator-(const Filtered& a, const Filtered& b) {
     Filtered r;
     r.v = a.v - b.v;
-    r.e = (a.e + b.e + kUnit * std::abs(r.v) + kUnderflow) * kRoundUp;
+    r.e = (a.e + b.e + kUnit * std::abs(r.v)) * kRoundUp;
     return r;
   }
   friend Filtered operator*(const Filtered& a, const Filtered& b) {
     Filtered r;
     r.v = a.v * b.v;
     r.e = (std::abs(a.v) * b.e + std::abs(b.v) * a.e + a.e * b.e + kUnit * std::abs(r.v) +
-           kUnderflow) *
+           4.0 * kUnderflow) *
           kRoundUp;
     return r;
   }
