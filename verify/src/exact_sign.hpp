@@ -25,8 +25,8 @@ using BigInteger = boost::multiprecision::number<boost::multiprecision::cpp_int_
 /// (≤ u·|result| for round-to-nearest, u = 2⁻⁵³) and, for a product, the underflow losses (≤ η
 /// = 2⁻¹⁰⁷⁴ for each of the result and the three error products, bounded by 4η) to the
 /// propagated errors (first-order terms and their product, so the bound is not first-order
-/// only). The bound's own evaluation rounds at most 7 times (each by a factor ≥ 1 − u), so it
-/// is multiplied by 1 + 16u, and (1 − u)⁷(1 + 16u) > 1 keeps it an upper bound (a running
+/// only). The bound's own evaluation rounds at most 9 times (each by a factor ≥ 1 − u), so it
+/// is multiplied by 1 + 16u, and (1 − u)⁹(1 + 16u) > 1 keeps it an upper bound (a running
 /// error analysis, Higham, Accuracy and Stability of Numerical Algorithms, §3.3). Sums and
 /// differences of doubles do not underflow. Any overflow makes v or e non-finite, and the
 /// sign undecided.
