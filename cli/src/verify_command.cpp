@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <isopeel/core/errors.hpp>
+#include <isopeel/verify/boundary_invariants.hpp>
 #include <isopeel/verify/expectation.hpp>
 #include <isopeel/verify/mesh_reader.hpp>
 #include <isopeel/verify/polygon_mesh.hpp>
@@ -36,8 +37,9 @@ struct VerifyArguments {
   std::optional<double> collar;
 };
 
-/// The full report of one file: topology plus the reader's counts, and with a reference
-/// surface the distances and the isotopy certificate.
+/// The full report of one file: topology, the boundary invariants (knot determinants and
+/// linking numbers of the boundary loops, verify/boundary_invariants.hpp) and the reader's
+/// counts; with a reference surface also the distances and the isotopy certificate.
 nlohmann::json report_of(const std::string& file, bool merge_coincident,
                          const verify::ReferenceSurface* reference,
                          const verify::IsotopyCertificateOptions& options) {
@@ -52,6 +54,7 @@ nlohmann::json report_of(const std::string& file, bool merge_coincident,
   // file face, not per fan triangle); topology() adds any degenerate triangle it still sees.
   j["degenerate_faces"] =
       j["degenerate_faces"].get<long>() + static_cast<long>(triangulated.degenerate_faces);
+  j.update(verify::to_json(verify::boundary_invariants(triangulated)));
   if (reference != nullptr) {
     verify::add_to_json(j, verify::compare_to_reference(triangulated, *reference, options));
   }
@@ -94,6 +97,33 @@ void print_table(std::ostream& out, const nlohmann::json& r) {
   for (const std::string& key : verify::topology_report_keys()) {
     if (!r.contains(key) || key == "classification" || !r[key].is_primitive()) continue;
     out << "  " << std::left << std::setw(24) << key << text_of(r[key]) << '\n';
+  }
+  // The boundary invariants: listed in full for a few loops, counted for many (a soup).
+  constexpr std::size_t kListed = 32;
+  const auto& determinants = r["boundary_knot_determinants"];
+  out << "  " << std::left << std::setw(24) << "knot determinants"
+      << (determinants.size() <= kListed
+              ? text_of(determinants)
+              : std::to_string(determinants.size()) + " loops (see --json)")
+      << '\n';
+  const auto& linking = r["boundary_linking_numbers"];
+  for (const auto& l : linking) {
+    if (linking.size() > kListed && l["linking_number"] == 0) continue;
+    out << "  linking number of loops " << l["loops"][0] << " and " << l["loops"][1] << ": "
+        << l["linking_number"]
+        << (l["signed"].get<bool>() ? "" : " (absolute value: the orientations are not determined)")
+        << '\n';
+  }
+  if (linking.size() > kListed) out << "  (other pairs of loops: linking number 0)\n";
+  const auto& not_applicable = r["boundary_invariants"]["not_applicable"];
+  for (const auto& n : not_applicable) {
+    if (not_applicable.size() > kListed) {
+      out << "  " << not_applicable.size() << " boundary loops without invariants, e.g. loop "
+          << n["loop"] << ": " << n["reason"].get<std::string>() << '\n';
+      break;
+    }
+    out << "  boundary loop " << n["loop"] << ": invariants not applicable ("
+        << n["reason"].get<std::string>() << ")\n";
   }
   if (r["per_component"].size() > 1) {
     std::size_t i = 0;
@@ -168,7 +198,9 @@ void add_verify_command(CLI::App& app, CommandContext& context) {
       "verify",
       "Report the topology of meshes (OFF, PLY, OBJ, STL) read as raw indexed faces: V, E, F, "
       "Euler characteristic, boundary loops, orientability (non-orientable and non-manifold "
-      "input included), genus or crosscaps, and the surface's name; optionally compare with "
+      "input included), genus or crosscaps, the surface's name, and the knot determinant of "
+      "each boundary loop and the linking number of each pair of loops (exact, from one "
+      "generic projection of the coordinates); optionally compare with "
       "an expectation. Exit 0 all as expected, 1 a mismatch, 2 an unreadable file or bad "
       "option.");
   cmd->add_option("files", args->files, "mesh files")->required();
