@@ -237,7 +237,10 @@ std::string format_markdown(const std::vector<CaseResult>& results) {
   std::string md = "# isopeel audit\n\n";
   md +=
       "A case matches when χ, boundary loops, orientability, manifoldness and the number of "
-      "components of the reconstruction all equal the surface's truth.\n\n";
+      "components of the reconstruction all equal the surface's truth, its boundary knot "
+      "determinants and linking numbers equal the truth's, no attained distance to or from the "
+      "surface exceeds the sample's default α, and the normal-projection isotopy certificate "
+      "holds (docs/isotopy.md).\n\n";
   md += "## Per reconstructor and surface\n\n";
   md += "| reconstructor | surface | matches / runs | median time (s) | failures |\n";
   md += "|---|---|---|---|---|\n";

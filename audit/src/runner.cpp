@@ -56,6 +56,9 @@ CaseResult run_task(const AuditCase& audit_case, const Reconstructor& reconstruc
     result.found = summary_of(report);
     result.classification = report.classification;
     auto verdict = judge(report, sample.truth);
+    if (verdict.failure == Failure::None) {
+      verdict = judge(verify::boundary_invariants(*output.mesh), sample.truth);
+    }
     if (verdict.failure == Failure::None && sample.surface) {
       const verify::ReferenceComparison comparison =
           verify::compare_to_reference(*output.mesh, *sample.surface);

@@ -42,6 +42,13 @@ Verdict judge(const verify::TopologyReport& found, const verify::SurfaceTruth& e
   return v;
 }
 
+Verdict judge(const verify::BoundaryInvariants& found, const verify::SurfaceTruth& expected) {
+  Verdict v;
+  v.detail = verify::to_string(verify::compare_invariants_to_truth(found, expected));
+  if (!v.detail.empty()) v.failure = Failure::WrongIsotopyClass;
+  return v;
+}
+
 Closeness closeness_of(const verify::ReferenceComparison& comparison, double default_alpha) {
   Closeness c;
   c.to_surface_lower = comparison.to_reference.lower;

@@ -94,7 +94,9 @@ void add_audit_command(CLI::App& app, CommandContext& context) {
       "audit",
       "Validate reconstructors on known surfaces: sample each recipe, run each reconstructor, "
       "verify its output against the surface's truth (χ, boundary loops, orientability, "
-      "manifoldness, components), and write a verdict table");
+      "manifoldness, components, boundary knot determinants and linking numbers) and against "
+      "the surface itself (Hausdorff distances, the isotopy certificate: docs/isotopy.md), and "
+      "write a verdict table");
   auto o = std::make_shared<AuditOptions>();
   auto& s = o->settings;
   auto* recipes = cmd->add_option("--recipes", s.recipes_file,

@@ -13,6 +13,7 @@
 
 #include <isopeel/core/errors.hpp>
 #include <isopeel/verify/boundary_invariants.hpp>
+#include <isopeel/verify/boundary_loops.hpp>
 #include <isopeel/verify/orientation.hpp>
 
 #include "exact_sign.hpp"
@@ -439,44 +440,20 @@ BoundaryInvariants boundary_invariants(const TriangleMesh& mesh) {
       }
     }
   }
-  // Boundary edges: in exactly one non-degenerate face; with that face's index.
-  struct FaceEdge {
-    VertexId lo, hi;
-    std::size_t face;
-  };
-  std::vector<FaceEdge> face_edges;
-  face_edges.reserve(3 * k.triangles.size());
   detail::UnionFind components(k.vertex_count);
-  for (std::size_t f = 0; f < k.triangles.size(); ++f) {
-    const Triangle& t = k.triangles[f];
+  for (const Triangle& t : k.triangles) {
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
-    for (int i = 0; i < 3; ++i) {
-      const VertexId a = t[static_cast<std::size_t>(i)];
-      const VertexId b = t[static_cast<std::size_t>((i + 1) % 3)];
-      face_edges.push_back({std::min(a, b), std::max(a, b), f});
-      components.unite(a, b);
-    }
+    components.unite(t[0], t[1]);
+    components.unite(t[1], t[2]);
   }
-  std::sort(face_edges.begin(), face_edges.end(), [](const FaceEdge& x, const FaceEdge& y) {
-    return x.lo < y.lo || (x.lo == y.lo && x.hi < y.hi);
-  });
-  std::vector<FaceEdge> boundary;
-  for (std::size_t i = 0; i < face_edges.size();) {
-    std::size_t j = i;
-    while (j < face_edges.size() && face_edges[j].lo == face_edges[i].lo &&
-           face_edges[j].hi == face_edges[i].hi) {
-      ++j;
-    }
-    if (j - i == 1) boundary.push_back(face_edges[i]);
-    i = j;
-  }
+  const std::vector<BoundaryEdge> boundary = boundary_edges(k);
   // The boundary graph: adjacency per vertex, components by union-find.
   std::vector<std::vector<std::size_t>> incident(k.vertex_count);
   detail::UnionFind loops_of(k.vertex_count);
   for (std::size_t e = 0; e < boundary.size(); ++e) {
-    incident[boundary[e].lo].push_back(e);
-    incident[boundary[e].hi].push_back(e);
-    loops_of.unite(boundary[e].lo, boundary[e].hi);
+    incident[boundary[e].low].push_back(e);
+    incident[boundary[e].high].push_back(e);
+    loops_of.unite(boundary[e].low, boundary[e].high);
   }
   // Roots link to the smaller index, so each loop's root is its smallest vertex.
   BoundaryInvariants result;
@@ -489,7 +466,7 @@ BoundaryInvariants boundary_invariants(const TriangleMesh& mesh) {
       result.loops.push_back({v, 0, std::nullopt, 0, ""});
     }
   }
-  for (const FaceEdge& e : boundary) ++result.loops[loop_index[loops_of.find(e.lo)]].edges;
+  for (const BoundaryEdge& e : boundary) ++result.loops[loop_index[loops_of.find(e.low)]].edges;
   for (VertexId v = 0; v < k.vertex_count; ++v) {
     if (incident[v].empty() || incident[v].size() == 2) continue;
     auto& loop = result.loops[loop_index[loops_of.find(v)]];
@@ -504,7 +481,7 @@ BoundaryInvariants boundary_invariants(const TriangleMesh& mesh) {
     if (!result.loops[l].reason.empty()) continue;
     const VertexId start = roots[l];
     const auto other = [&](std::size_t e, VertexId v) {
-      return boundary[e].lo == v ? boundary[e].hi : boundary[e].lo;
+      return boundary[e].low == v ? boundary[e].high : boundary[e].low;
     };
     // Whether edge e runs from v to the other end in its (oriented) face.
     const auto runs_from = [&](std::size_t e, VertexId v) {

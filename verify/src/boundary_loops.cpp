@@ -11,26 +11,6 @@
 namespace isopeel::verify {
 namespace {
 
-using EdgeKey = std::pair<VertexId, VertexId>;
-
-std::vector<EdgeKey> single_edges(const TriangleComplex& complex) {
-  std::vector<EdgeKey> edges;
-  edges.reserve(3 * complex.triangles.size());
-  for (const Triangle& t : complex.triangles) {
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
-    for (int i = 0; i < 3; ++i) edges.push_back(std::minmax(t[i], t[(i + 1) % 3]));
-  }
-  std::sort(edges.begin(), edges.end());
-  std::vector<EdgeKey> single;
-  for (std::size_t i = 0; i < edges.size();) {
-    std::size_t j = i + 1;
-    while (j < edges.size() && edges[j] == edges[i]) ++j;
-    if (j - i == 1) single.push_back(edges[i]);
-    i = j;
-  }
-  return single;
-}
-
 /// Walks the cycle through `start` along the neighbour lists (each of size two).
 std::vector<VertexId> walk(VertexId start, const std::vector<std::vector<VertexId>>& next) {
   std::vector<VertexId> cycle{start};
@@ -48,11 +28,35 @@ std::vector<VertexId> walk(VertexId start, const std::vector<std::vector<VertexI
 
 }  // namespace
 
+std::vector<BoundaryEdge> boundary_edges(const TriangleComplex& complex) {
+  std::vector<BoundaryEdge> edges;
+  edges.reserve(3 * complex.triangles.size());
+  for (std::size_t f = 0; f < complex.triangles.size(); ++f) {
+    const Triangle& t = complex.triangles[f];
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
+    for (int i = 0; i < 3; ++i) {
+      const auto [low, high] = std::minmax(t[i], t[(i + 1) % 3]);
+      edges.push_back({low, high, f});
+    }
+  }
+  std::sort(edges.begin(), edges.end(), [](const BoundaryEdge& x, const BoundaryEdge& y) {
+    return x.low < y.low || (x.low == y.low && x.high < y.high);
+  });
+  std::vector<BoundaryEdge> single;
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i + 1;
+    while (j < edges.size() && edges[j].low == edges[i].low && edges[j].high == edges[i].high) ++j;
+    if (j - i == 1) single.push_back(edges[i]);
+    i = j;
+  }
+  return single;
+}
+
 std::vector<BoundaryLoop> boundary_loops(const TriangleComplex& complex) {
-  const std::vector<EdgeKey> edges = single_edges(complex);
+  const std::vector<BoundaryEdge> edges = boundary_edges(complex);
   std::vector<std::vector<VertexId>> next(complex.vertex_count);
   detail::UnionFind components(complex.vertex_count);
-  for (const auto& [a, b] : edges) {
+  for (const auto& [a, b, face] : edges) {
     next[a].push_back(b);
     next[b].push_back(a);
     components.unite(a, b);

@@ -346,11 +346,11 @@ bool boundary_goes_once_around(Certifier& certifier, IsotopyCertificate& c,
 /// The area of Σ between ∂Σ and π(∂M), by the trapezoid rule over the boundary edges of M
 /// whose ends both project within the collar (a hole of M far from ∂Σ adds nothing: its
 /// missing area must then show in (iii)).
-double collar_strip_area(const std::vector<Edge>& boundary_edges,
+double collar_strip_area(const std::vector<BoundaryEdge>& boundary_edges,
                          const std::vector<SurfaceFoot>& feet, const BoundaryCurves& sigma,
                          double collar) {
   double area = 0.0;
-  for (const auto& [u, v] : boundary_edges) {
+  for (const auto& [u, v, face] : boundary_edges) {
     const double du = sigma.nearest(feet[u].point).distance;
     const double dv = sigma.nearest(feet[v].point).distance;
     if (du <= collar && dv <= collar) {
@@ -358,23 +358,6 @@ double collar_strip_area(const std::vector<Edge>& boundary_edges,
     }
   }
   return area;
-}
-
-std::vector<bool> boundary_vertices(const TriangleMesh& mesh,
-                                    const std::vector<EdgeRecord>& records,
-                                    std::vector<Edge>& edges, double& longest) {
-  std::vector<bool> boundary(mesh.positions.size(), false);
-  for (std::size_t i = 0; i < records.size(); ++i) {
-    const EdgeRecord& r = records[i];
-    const bool paired =
-        (i > 0 && records[i - 1].low == r.low && records[i - 1].high == r.high) ||
-        (i + 1 < records.size() && records[i + 1].low == r.low && records[i + 1].high == r.high);
-    if (paired) continue;
-    boundary[r.low] = boundary[r.high] = true;
-    edges.push_back({r.low, r.high});
-    longest = std::max(longest, distance(mesh.positions[r.low], mesh.positions[r.high]));
-  }
-  return boundary;
 }
 
 std::string not_applicable_reason(const TriangleMesh& mesh) {
@@ -429,10 +412,14 @@ IsotopyCertificate certify_isotopy(const TriangleMesh& mesh, const ReferenceSurf
     return c;
   }
   const std::vector<EdgeRecord> records = edge_records(mesh.complex);
+  const std::vector<BoundaryEdge> boundary_edge_list = boundary_edges(mesh.complex);
   double longest_boundary_edge = 0.0;
-  std::vector<Edge> boundary_edges;
-  const std::vector<bool> boundary =
-      boundary_vertices(mesh, records, boundary_edges, longest_boundary_edge);
+  std::vector<bool> boundary(mesh.positions.size(), false);
+  for (const BoundaryEdge& e : boundary_edge_list) {
+    boundary[e.low] = boundary[e.high] = true;
+    longest_boundary_edge =
+        std::max(longest_boundary_edge, distance(mesh.positions[e.low], mesh.positions[e.high]));
+  }
   const TriangleMesh net = surface.reference_mesh(options.net_resolution);
   const BoundaryCurves sigma(net);
   c.collar_width =
@@ -444,7 +431,8 @@ IsotopyCertificate certify_isotopy(const TriangleMesh& mesh, const ReferenceSurf
   // ∂Σ is the polyline itself for a mesh Σ; for a smooth Σ its vertices lie on ∂Σ and a
   // quarter of the longest net edge is the documented allowance for its chords.
   const double curve_tolerance = surface.reference_mesh_is_surface() ? 0.0 : 0.25 * net_edge;
-  c.collar_area = collar_strip_area(boundary_edges, feet, sigma, c.collar_width + curve_tolerance);
+  c.collar_area =
+      collar_strip_area(boundary_edge_list, feet, sigma, c.collar_width + curve_tolerance);
   if (!certifier.immersed(c) || !certifier.coherent(c, records) ||
       !certifier.fans_wind_once(c, boundary) || !certifier.degree_one(c) ||
       !boundary_goes_once_around(certifier, c, mesh, feet, sigma, curve_tolerance)) {

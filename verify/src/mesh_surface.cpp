@@ -8,6 +8,7 @@
 
 #include <isopeel/core/errors.hpp>
 #include <isopeel/core/vector3.hpp>
+#include <isopeel/verify/boundary_loops.hpp>
 #include <isopeel/verify/mesh_surface.hpp>
 #include <isopeel/verify/point_grid.hpp>
 #include <isopeel/verify/topology.hpp>
@@ -71,30 +72,6 @@ std::vector<Point3> vertex_normals(const TriangleMesh& mesh, const std::vector<P
   return sum;
 }
 
-using EdgeKey = std::pair<VertexId, VertexId>;
-
-EdgeKey edge_key(VertexId a, VertexId b) {
-  return a < b ? EdgeKey{a, b} : EdgeKey{b, a};
-}
-
-/// The edges in exactly one triangle, sorted.
-std::vector<EdgeKey> boundary_edges(const TriangleComplex& complex) {
-  std::vector<EdgeKey> edges;
-  edges.reserve(3 * complex.triangles.size());
-  for (const Triangle& t : complex.triangles) {
-    for (int i = 0; i < 3; ++i) edges.push_back(edge_key(t[i], t[(i + 1) % 3]));
-  }
-  std::sort(edges.begin(), edges.end());
-  std::vector<EdgeKey> single;
-  for (std::size_t i = 0; i < edges.size();) {
-    std::size_t j = i;
-    while (j < edges.size() && edges[j] == edges[i]) ++j;
-    if (j - i == 1) single.push_back(edges[i]);
-    i = j;
-  }
-  return single;
-}
-
 }  // namespace
 
 MeshSurface::MeshSurface(TriangleMesh mesh, std::optional<double> reach, const std::string& what)
@@ -106,17 +83,14 @@ MeshSurface::MeshSurface(TriangleMesh mesh, std::optional<double> reach, const s
     face_normals_.push_back(normalized(n));
   }
   vertex_normals_ = vertex_normals(mesh_, face_normals_);
-  const std::vector<EdgeKey> boundary = boundary_edges(mesh_.complex);
   boundary_vertex_.assign(mesh_.positions.size(), false);
-  for (const auto& [a, b] : boundary) boundary_vertex_[a] = boundary_vertex_[b] = true;
-  boundary_edge_.reserve(mesh_.complex.triangles.size());
-  for (const Triangle& t : mesh_.complex.triangles) {
-    std::array<bool, 3> flags{};
-    for (int i = 0; i < 3; ++i) {
-      flags[i] = std::binary_search(boundary.begin(), boundary.end(),
-                                    edge_key(t[(i + 1) % 3], t[(i + 2) % 3]));
+  boundary_edge_.assign(mesh_.complex.triangles.size(), {false, false, false});
+  for (const BoundaryEdge& e : boundary_edges(mesh_.complex)) {
+    boundary_vertex_[e.low] = boundary_vertex_[e.high] = true;
+    const Triangle& t = mesh_.complex.triangles[e.face];
+    for (int i = 0; i < 3; ++i) {  // the corner opposite the edge
+      if (t[i] != e.low && t[i] != e.high) boundary_edge_[e.face][i] = true;
     }
-    boundary_edge_.push_back(flags);
   }
   if (reach) {
     if (!(*reach > 0.0) || !std::isfinite(*reach)) {

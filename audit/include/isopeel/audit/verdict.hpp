@@ -5,6 +5,7 @@
 #include <string>
 
 #include <isopeel/audit/case_result.hpp>
+#include <isopeel/verify/boundary_invariants.hpp>
 #include <isopeel/verify/reference_comparison.hpp>
 #include <isopeel/verify/surface_truth.hpp>
 #include <isopeel/verify/topology.hpp>
@@ -29,6 +30,13 @@ struct Verdict {
 /// `detail` lists every differing key as "key: expected E, found F" joined with "; ", in the
 /// order above, and for a non-manifold mesh the counts of its non-manifold edges and vertices.
 [[nodiscard]] Verdict judge(const verify::TopologyReport& found,
+                            const verify::SurfaceTruth& expected);
+
+/// The verdict on the boundary of a mesh of the right topology: Failure::WrongIsotopyClass
+/// when verify::compare_invariants_to_truth finds a knot determinant or linking number that
+/// differs from the truth's (detail: the differing keys). An isotopy keeps both, so a
+/// difference rules one out whatever the rest says.
+[[nodiscard]] Verdict judge(const verify::BoundaryInvariants& found,
                             const verify::SurfaceTruth& expected);
 
 /// The closeness row of a comparison with Σ (verify::compare_to_reference).

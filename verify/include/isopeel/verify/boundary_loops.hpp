@@ -2,11 +2,22 @@
 /// \file boundary_loops.hpp
 /// The boundary edges of a triangle complex traced into loops of vertices.
 
+#include <cstddef>
 #include <vector>
 
 #include <isopeel/verify/complex.hpp>
 
 namespace isopeel::verify {
+
+/// An edge in exactly one (non-degenerate) triangle, with that triangle.
+struct BoundaryEdge {
+  VertexId low = 0, high = 0;  ///< low < high
+  std::size_t face = 0;        ///< index of its triangle in the complex
+};
+
+/// The boundary edges of `complex`, sorted by (low, high). Faces with a repeated index are
+/// ignored. Complexity: O(F log F).
+[[nodiscard]] std::vector<BoundaryEdge> boundary_edges(const TriangleComplex& complex);
 
 /// One connected component of the graph of boundary edges (edges in exactly one triangle).
 struct BoundaryLoop {

@@ -41,12 +41,6 @@ struct SurfaceTruth {
   friend bool operator==(const SurfaceTruth&, const SurfaceTruth&) = default;
 };
 
-/// Builds the truth of a connected surface from orientability, g or k, and b; χ follows from
-/// the classification (χ = 2 − 2g − b orientable, 2 − k − b non-orientable) and the name
-/// from surface_name. \pre genus_or_crosscaps ≥ 0 (≥ 1 if non-orientable), b ≥ 0.
-[[nodiscard]] SurfaceTruth connected_surface_truth(bool orientable, long genus_or_crosscaps,
-                                                   long boundary_loops);
-
 /// The truth as JSON with the keys `isopeel verify --json` prints for the whole complex:
 /// "components", "euler_characteristic", "boundary_loops", "orientable", "manifold" (always
 /// true: every catalogue surface is a 2-manifold), "genus" and "crosscaps" (each only when
