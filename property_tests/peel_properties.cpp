@@ -6,6 +6,7 @@
 /// peel_support.hpp) so that failures shrink to the simplest surface and print a command line that
 /// replays them.
 
+#include <algorithm>
 #include <array>
 #include <map>
 
@@ -15,6 +16,7 @@
 #include <isopeel/generators/arbitrary.hpp>
 #include <isopeel/reference/compatibility.hpp>
 #include <isopeel/reference/flatness.hpp>
+#include <isopeel/verify/boundary_invariants.hpp>
 #include <isopeel/verify/homology.hpp>
 #include <isopeel/verify/output_comparison.hpp>
 
@@ -131,14 +133,35 @@ RC_GTEST_PROP(Peel, IndependentReplayOfPeelsSequenceGivesItsOutput,
   RC_CLASSIFY(result.stuck.empty(), "no stuck tetrahedra");
 }
 
+/// The boundary knot determinants, sorted, and the linking numbers as sorted (value, signed)
+/// pairs: what an isotopy keeps, whatever the loops' numbering.
+std::pair<std::vector<long>, std::vector<std::pair<long, bool>>> isotopy_invariants(
+    const std::vector<Point3>& points, const verify::TriangleComplex& complex) {
+  const verify::BoundaryInvariants b = verify::boundary_invariants({points, complex});
+  RC_ASSERT(b.projection_found);
+  std::vector<long> determinants;
+  for (const auto& loop : b.loops) {
+    RC_ASSERT(loop.knot_determinant.has_value());
+    determinants.push_back(*loop.knot_determinant);
+  }
+  std::vector<std::pair<long, bool>> linking;
+  for (const auto& l : b.linking) linking.emplace_back(l.linking_number, l.is_signed);
+  std::sort(determinants.begin(), determinants.end());
+  std::sort(linking.begin(), linking.end());
+  return {determinants, linking};
+}
+
 // What Proposition 2 concludes from two compatible complete sequences: isotopic outputs.
 // isopeel checks what isotopy implies and verify can see — equal topology reports
-// (verify::compare_outputs: identical or topologically equal).
-void assert_isotopy_invariants_equal(const verify::TriangleComplex& a,
+// (verify::compare_outputs: identical or topologically equal) and equal boundary knot
+// determinants and linking numbers (verify::boundary_invariants, computed from each output).
+void assert_isotopy_invariants_equal(const std::vector<Point3>& points,
+                                     const verify::TriangleComplex& a,
                                      const verify::TriangleComplex& b) {
   const auto outputs = verify::compare_outputs(a, b);
   RC_LOG() << verify::to_string(outputs.relation) << '\n';
   RC_ASSERT(outputs.relation != verify::OutputRelation::TopologicallyDifferent);
+  RC_ASSERT(isotopy_invariants(points, a) == isotopy_invariants(points, b));
 }
 
 // Proposition 2: two compatible sequences that both remove all tetrahedra give isotopic
@@ -184,7 +207,7 @@ RC_GTEST_PROP(Proposition2, CompatibleCompleteSequencesGiveTopologicallyEqualOut
   for (const auto& [s, e] : b) other_edge += edge_in_greedy.at(s) != e ? 1 : 0;
   RC_CLASSIFY(other_edge > 0, "some tet peeled at its other diagonal");
 
-  assert_isotopy_invariants_equal(greedy.surface, kr.alive_triangles());
+  assert_isotopy_invariants_equal(m.points, greedy.surface, kr.alive_triangles());
 }
 
 }  // namespace

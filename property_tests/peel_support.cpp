@@ -57,7 +57,7 @@ rc::Gen<DenseRecipe> dense_recipe(bool with_boundary, bool closed) {
 }
 
 MeasuredSample measure(const DenseRecipe& recipe) {
-  const auto surface = generators::make_surface(recipe.spec);
+  const std::shared_ptr<const generators::Surface> surface = generators::make_surface(recipe.spec);
   generators::SamplerOptions options;
   options.n = recipe.points;
   options.seed = recipe.seed;
@@ -65,6 +65,7 @@ MeasuredSample measure(const DenseRecipe& recipe) {
   m.points = generators::sample(*surface, options).points;
   m.quality = generators::measure_sample(*surface, m.points);
   m.truth = surface->truth();
+  m.surface = surface;
   return m;
 }
 

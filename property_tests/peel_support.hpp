@@ -5,6 +5,7 @@
 /// and the conversion of a complex's alive simplices for the Z/2 homology.
 
 #include <cstdint>
+#include <memory>
 #include <ostream>
 #include <random>
 #include <string>
@@ -67,6 +68,7 @@ struct MeasuredSample {
   std::vector<Point3> points;
   generators::SampleQuality quality;
   verify::SurfaceTruth truth;
+  std::shared_ptr<const generators::Surface> surface;  ///< Σ, for the isotopy certificate
 };
 MeasuredSample measure(const DenseRecipe& recipe);
 

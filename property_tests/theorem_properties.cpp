@@ -12,6 +12,7 @@
 #include <isopeel/generators/sampler.hpp>
 #include <isopeel/reference/flatness.hpp>
 #include <isopeel/reference/reconstruction.hpp>
+#include <isopeel/verify/isotopy_certificate.hpp>
 #include <isopeel/verify/surface_truth.hpp>
 
 #include "independent_complex.hpp"
@@ -39,10 +40,13 @@ bool is_right(const reference::PeelReconstruction& r, const verify::SurfaceTruth
 /// that Prop 7 applies), by PEEL's count and recomputed from the points (flatness.hpp); no
 /// edge or vertex left on no triangle (the output is a surface: such an edge or vertex would
 /// be a 1- or 0-dimensional piece), by PEEL's report and recounted from the simplices left
-/// (independent_complex.hpp); and Σ's invariants (components, χ, boundary loops,
-/// orientability, manifold) in the output's topology report.
+/// (independent_complex.hpp); Σ's invariants (components, χ, boundary loops,
+/// orientability, manifold) in the output's topology report; and the theorems' conclusion
+/// itself, an isotopy to Σ close to it: the normal-projection certificate against Σ
+/// (verify/isotopy_certificate.hpp, docs/isotopy.md) holds.
 void assert_matches_truth(const std::vector<Point3>& points, const reference::PeelReconstruction& r,
-                          const verify::SurfaceTruth& truth) {
+                          const verify::SurfaceTruth& truth,
+                          const verify::ReferenceSurface& sigma) {
   RC_ASSERT(r.peel.stuck.empty());
   RC_ASSERT(r.peel.other_peels == 0u);
   RC_ASSERT(reference::top_down_steps(points, r.peel.sequence).all_top_down());
@@ -54,6 +58,10 @@ void assert_matches_truth(const std::vector<Point3>& points, const reference::Pe
   const auto mismatches = verify::compare_to_truth(r.oriented.report, truth);
   RC_LOG() << verify::to_string(mismatches) << '\n';
   RC_ASSERT(mismatches.empty());
+  const verify::IsotopyCertificate certificate =
+      verify::certify_isotopy({points, r.output()}, sigma);
+  RC_LOG() << verify::to_string(certificate.status) << ' ' << certificate.failure << '\n';
+  RC_ASSERT(certificate.status == verify::CertificateStatus::Certified);
 }
 
 // Theorem 1 (closed Σ, 6ερ ≤ α ≤ 6ερ + O(ερ)): PEEL's output is a manifold isotopic to Σ —
@@ -65,7 +73,8 @@ RC_GTEST_PROP(Theorem1, ClosedSurfaceInWindowIsReconstructed, ()) {
   RC_LOG() << recipe << '\n';
   const auto m = measure(recipe);
   RC_PRE(m.quality.in_window);
-  assert_matches_truth(m.points, reconstruct(m.points, reference::PeelOrder::TopDown), m.truth);
+  assert_matches_truth(m.points, reconstruct(m.points, reference::PeelOrder::TopDown), m.truth,
+                       *m.surface);
 }
 
 // Theorem 3 (Σ with boundary, 6ερ < α ≤ 6ερ + O(ερ), ε small): PEEL(P, α) is isotopic to Σ,
@@ -76,7 +85,8 @@ RC_GTEST_PROP(Theorem3, SurfaceWithBoundaryInWindowIsReconstructed, ()) {
   RC_LOG() << recipe << '\n';
   const auto m = measure(recipe);
   RC_PRE(m.quality.in_window);
-  assert_matches_truth(m.points, reconstruct(m.points, reference::PeelOrder::TopDown), m.truth);
+  assert_matches_truth(m.points, reconstruct(m.points, reference::PeelOrder::TopDown), m.truth,
+                       *m.surface);
 }
 
 // Counter-example for the lower end of the window (6ερ < α, Theorems 1 and 3): with α below

@@ -114,6 +114,32 @@ TEST(AuditExternal, WrongMeshIsReportedAsTopologyMismatchWithTheNumbers) {
   EXPECT_NE(md_text.find("wrong topology"), std::string::npos);
 }
 
+// Two fakes that the homeomorphism type cannot catch, each built in its script: a Möbius band
+// for a 3-half-twist band sample (same χ, boundary loops, orientability; boundary an unknot,
+// knot determinant 1, instead of the trefoil's 3) and the right 3-twist band moved 10 away
+// (same invariants, Hausdorff distance ≈ 10, far above α).
+TEST(AuditExternal, IsotopyFakesAreWrongIsotopyClassAndFarFromSurface) {
+  const auto out = fresh_folder("isotopy-fakes");
+  const auto copy = fake("copy_moebius.sh", quote(isopeel_executable()));
+  const auto far = fake("far_band.sh", quote(isopeel_executable()));
+  const auto r = run_command(audit_command(out,
+                                           "--surfaces band:twists=3 --n 300 --seeds 1 "
+                                           "--jobs 1 --reconstructor " +
+                                               quote(copy) + " --reconstructor " + quote(far)));
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const auto report = read_json(out / "audit.json");
+  const auto copied = case_of(report, copy);
+  EXPECT_EQ(copied.at("failure"), "wrong isotopy class") << copied.at("detail");
+  EXPECT_EQ(copied.at("found"), copied.at("expected"));  // the homeomorphism type agrees
+  EXPECT_NE(copied.at("detail").get<std::string>().find("boundary_knot_determinants"),
+            std::string::npos)
+      << copied.at("detail");
+  const auto moved = case_of(report, far);
+  EXPECT_EQ(moved.at("failure"), "far from surface") << moved.at("detail");
+  EXPECT_EQ(moved.at("found"), moved.at("expected"));
+  EXPECT_GT(moved.at("closeness").at("to_surface_lower").get<double>(), 9.0);  // moved by 10
+}
+
 // Each fake script fails in a known way (see the scripts); one audit runs all four.
 TEST(AuditExternal, CrashesExitStatusNoOutputAndGarbageAreReportedAsSuch) {
   const auto out = fresh_folder("failures");

@@ -25,7 +25,11 @@ std::unique_ptr<const verify::ReferenceSurface> load_reference_surface(
     throw InputError("--reach applies to a reference mesh; " + spec_or_file +
                      " is a catalogue surface (or a file that does not exist)");
   }
-  return generators::make_surface(spec_or_file);
+  try {
+    return generators::make_surface(spec_or_file);
+  } catch (const InputError& e) {
+    throw InputError("--against " + spec_or_file + ": no such file, and " + e.what());
+  }
 }
 
 }  // namespace isopeel::cli

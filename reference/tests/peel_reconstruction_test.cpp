@@ -23,6 +23,7 @@
 #include <isopeel/reference/alpha_complex.hpp>
 #include <isopeel/reference/peel.hpp>
 #include <isopeel/reference/reconstruction.hpp>
+#include <isopeel/verify/isotopy_certificate.hpp>
 #include <isopeel/verify/surface_mesh.hpp>
 #include <isopeel/verify/surface_truth.hpp>
 #include <isopeel/verify/topology.hpp>
@@ -113,6 +114,8 @@ void PrintTo(const WindowCase& c, std::ostream* os) {
 
 class PeelInWindow : public ::testing::TestWithParam<WindowCase> {};
 
+// ... and the theorem's conclusion itself, an isotopy to Σ close to it: the normal-projection
+// certificate against the catalogue surface holds (verify/isotopy_certificate.hpp).
 TEST_P(PeelInWindow, GivesTheTruthWithNoStuckTetrahedron) {
   const WindowCase& c = GetParam();
   const auto surface = generators::make_surface(c.spec);
@@ -124,6 +127,9 @@ TEST_P(PeelInWindow, GivesTheTruthWithNoStuckTetrahedron) {
   // A halfedge mesh holds the output exactly when Σ is orientable.
   EXPECT_EQ(to_surface_mesh(r.result.peel.surface, r.points).has_value(),
             surface->truth().orientable);
+  const verify::IsotopyCertificate certificate =
+      verify::certify_isotopy({r.points, r.result.output()}, *surface);
+  EXPECT_EQ(certificate.status, verify::CertificateStatus::Certified) << certificate.failure;
 }
 
 INSTANTIATE_TEST_SUITE_P(Theorem3, PeelInWindow,

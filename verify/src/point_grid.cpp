@@ -77,11 +77,25 @@ std::size_t PointGrid::nearest(const Point3& query, std::size_t skip) const {
   if (points_.empty()) return kNoPoint;
   const auto c = cell_of(query);
   std::int64_t reach_needed = 0;  // shells needed to cover every occupied cell
+  std::int64_t outside = 0;       // shells before the first occupied cell can be met
   for (int d = 0; d < 3; ++d) {
     reach_needed = std::max({reach_needed, c[d] - min_cell_[d], max_cell_[d] - c[d]});
+    outside = std::max({outside, min_cell_[d] - c[d], c[d] - max_cell_[d]});
   }
   std::size_t best = kNoPoint;
   double best_distance = std::numeric_limits<double>::infinity();
+  // Far outside the occupied cells the shells grow as r² before meeting a point: a scan of
+  // the points is cheaper.
+  if (outside > 2) {
+    for (std::size_t index = 0; index < points_.size(); ++index) {
+      const double dist = distance(points_[index], query);
+      if (index != skip && dist < best_distance) {
+        best_distance = dist;
+        best = index;
+      }
+    }
+    return best;
+  }
   for (std::int64_t r = 0; r <= reach_needed; ++r) {
     // Every point in shell r or beyond is at least (r − 1) cells away.
     if (best != kNoPoint && static_cast<double>(r - 1) * cell_size_ > best_distance) break;

@@ -129,25 +129,32 @@ TriangleFoot TriangleIndex::closest_point(const Point3& q) const {
   const Impl::BoxPoint query(q[0], q[1], q[2]);
   TriangleFoot best;
   best.distance = std::numeric_limits<double>::infinity();
-  std::vector<Impl::Value> found;
-  // The k boxes nearest to q: once the best triangle point among them is no farther than the
-  // farthest of those boxes, every other box (farther still) is beaten; else k grows.
-  for (std::size_t k = 8;; k *= 4) {
-    found.clear();
-    impl_->tree.query(bgi::nearest(query, static_cast<unsigned>(std::min(k, size()))),
-                      std::back_inserter(found));
-    double farthest_box = 0.0;
-    for (const Impl::Value& value : found) {
-      farthest_box = std::max(farthest_box, bg::distance(query, value.first));
-      const auto& c = impl_->corners[value.second];
-      TriangleFoot candidate = closest_point_on_triangle(q, c[0], c[1], c[2]);
-      if (candidate.distance < best.distance) {
-        candidate.triangle = value.second;
-        best = candidate;
-      }
+  const auto consider = [&](const Impl::Value& value) {
+    const auto& c = impl_->corners[value.second];
+    TriangleFoot candidate = closest_point_on_triangle(q, c[0], c[1], c[2]);
+    if (candidate.distance < best.distance) {
+      candidate.triangle = value.second;
+      best = candidate;
     }
-    if (best.distance <= farthest_box || found.size() >= size()) return best;
+  };
+  // Near the mesh, the 8 nearest boxes almost always settle it: once the best triangle point
+  // among them is no farther than the farthest of them, every other box is beaten.
+  std::vector<Impl::Value> found;
+  impl_->tree.query(bgi::nearest(query, 8u), std::back_inserter(found));
+  double farthest_box = 0.0;
+  for (const Impl::Value& value : found) {
+    farthest_box = std::max(farthest_box, bg::distance(query, value.first));
+    consider(value);
   }
+  if (best.distance <= farthest_box || found.size() >= size()) return best;
+  // Else (far queries, where many boxes are about equally far) visit the boxes in increasing
+  // distance until the next is farther than the best point found.
+  for (auto it = impl_->tree.qbegin(bgi::nearest(query, static_cast<unsigned>(size())));
+       it != impl_->tree.qend(); ++it) {
+    if (bg::distance(query, it->first) > best.distance) break;
+    consider(*it);
+  }
+  return best;
 }
 
 }  // namespace isopeel::verify

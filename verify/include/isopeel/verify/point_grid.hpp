@@ -38,7 +38,8 @@ class PointGrid {
   [[nodiscard]] double cell_size() const { return cell_size_; }
 
   /// Index of the point nearest to `query` other than `skip` (kNoPoint when the grid has no
-  /// other point). Complexity: O(1) expected for queries near points of a well-spread set.
+  /// other point). Complexity: O(1) expected for queries near points of a well-spread set;
+  /// O(n) (a scan) for a query more than two cells outside the occupied cells.
   [[nodiscard]] std::size_t nearest(const Point3& query, std::size_t skip = kNoPoint) const;
 
   /// Whether some point lies strictly closer than `radius` to `query`. O(1) when
