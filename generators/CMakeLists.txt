@@ -5,6 +5,7 @@ isopeel_library(generators SOURCES
   src/surface.cpp
   src/chart_surface.cpp
   src/trimmed_surface.cpp
+  src/mesh_defined_surface.cpp
   src/clip_mesh.cpp
   src/holed_chart_surface.cpp
   src/implicit_surface.cpp

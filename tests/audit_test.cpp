@@ -140,6 +140,30 @@ TEST(AuditExternal, IsotopyFakesAreWrongIsotopyClassAndFarFromSurface) {
   EXPECT_GT(moved.at("closeness").at("to_surface_lower").get<double>(), 9.0);  // moved by 10
 }
 
+// --mesh: the catalogue's Möbius triangulation as the user's reference mesh, and a fake that
+// returns that very mesh. M = Σ by construction: the truth computed from the mesh is a
+// Möbius band, the case matches (distances 0, certificate holds).
+TEST(AuditMesh, ReferenceMeshIsSampledAndJudgedAgainstItself) {
+  const auto out = fresh_folder("mesh");
+  const std::string reference = (out / "reference.off").string();
+  ASSERT_EQ(run_command(isopeel_executable() + " sample moebius --mesh --resolution 64 -o " +
+                        quote(reference))
+                .exit_status,
+            0);
+  const auto copy = fake("copy_moebius.sh", quote(isopeel_executable()));
+  const auto r = run_command(audit_command(
+      out,
+      "--mesh " + quote(reference) + " --n 300 --seeds 1 --jobs 1 --reconstructor " + quote(copy)));
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const auto c = case_of(read_json(out / "audit.json"), copy);
+  EXPECT_EQ(c.at("surface"), "mesh:" + reference);
+  EXPECT_EQ(c.at("expected").at("euler_characteristic"), 0);
+  EXPECT_EQ(c.at("expected").at("boundary_loops"), 1);
+  EXPECT_EQ(c.at("expected").at("orientable"), false);
+  EXPECT_EQ(c.at("failure"), "none") << c.at("detail");
+  EXPECT_LT(c.at("closeness").at("to_surface_lower").get<double>(), 1e-9);
+}
+
 // Each fake script fails in a known way (see the scripts); one audit runs all four.
 TEST(AuditExternal, CrashesExitStatusNoOutputAndGarbageAreReportedAsSuch) {
   const auto out = fresh_folder("failures");

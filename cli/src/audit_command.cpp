@@ -27,6 +27,7 @@ namespace {
 struct AuditOptions {
   audit::AuditSettings settings;
   std::string surfaces{audit::kDefaultSurfaces};  ///< used only when given (CLI11 count)
+  std::string mesh;                               ///< --mesh: the surface list becomes "mesh:PATH"
   bool no_resume = false;
   bool require_match = false;  ///< exit 1 when a planned case did not match
 };
@@ -105,6 +106,11 @@ void add_audit_command(CLI::App& app, CommandContext& context) {
                                    "comma-separated surface specs (see `isopeel sample --list`)")
                        ->capture_default_str();
   recipes->excludes(surfaces);
+  auto* mesh = cmd->add_option("--mesh", o->mesh,
+                               "audit on a reference mesh of your own (OFF, PLY, OBJ, STL): "
+                               "sampled by area, its truth computed from the mesh, Σ the mesh "
+                               "(the surface spec mesh:PATH)");
+  mesh->excludes(surfaces)->excludes(recipes);
   cmd->add_option("--n", s.counts, "comma-separated point counts, e.g. 2k,10k,1.5M")
       ->capture_default_str();
   cmd->add_option("--sampler", s.sampler, "poisson, uniform, noisy or varying")
@@ -135,8 +141,9 @@ void add_audit_command(CLI::App& app, CommandContext& context) {
       "{in} (points, .xyz) and {out} (mesh, .off unless the template says {out}.EXT) are "
       "substituted inside the words; no shell runs. Exit: 0 the audit ran, 1 with "
       "--require-match and a case that did not match, 2 bad input.");
-  cmd->callback([o, surfaces, &context] {
+  cmd->callback([o, surfaces, mesh, &context] {
     if (surfaces->count() > 0) o->settings.surfaces = o->surfaces;
+    if (mesh->count() > 0) o->settings.surfaces = "mesh:" + o->mesh;
     o->settings.resume = !o->no_resume;
     context.exit_status = run_audit_command(*o);
   });

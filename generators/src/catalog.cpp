@@ -17,6 +17,7 @@
 #include <isopeel/generators/chart_surface.hpp>
 #include <isopeel/generators/holed_chart_surface.hpp>
 #include <isopeel/generators/implicit_surface.hpp>
+#include <isopeel/generators/mesh_defined_surface.hpp>
 #include <isopeel/generators/trimmed_surface.hpp>
 
 namespace isopeel::generators {
@@ -484,6 +485,9 @@ const std::vector<Registered>& registry() {
 }  // namespace
 
 std::unique_ptr<Surface> make_surface(std::string_view spec) {
+  if (spec.substr(0, 5) == "mesh:") {
+    return std::make_unique<MeshDefinedSurface>(std::string(spec.substr(5)));
+  }
   const auto colon = spec.find(':');
   const std::string name(spec.substr(0, colon));
   const std::string_view parameters =

@@ -14,9 +14,11 @@
 namespace isopeel::generators {
 
 /// Builds the surface described by `spec`. Parameters not given take their defaults;
-/// Surface::name() is the canonical spec with every parameter.
+/// Surface::name() is the canonical spec with every parameter. "mesh:PATH" is the triangle
+/// mesh in the file PATH (MeshDefinedSurface: the user's ground truth).
 /// \throws InputError (one line) for an unknown name — the message lists the valid names —,
-/// an unknown parameter, a malformed value or a value out of range.
+/// an unknown parameter, a malformed value or a value out of range; for "mesh:PATH", an
+/// unreadable or non-manifold mesh.
 [[nodiscard]] std::unique_ptr<Surface> make_surface(std::string_view spec);
 
 struct CatalogEntry {
