@@ -1,6 +1,7 @@
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <utility>
 
 #include <isopeel/audit/command_template.hpp>
 #include <isopeel/audit/external_reconstructor.hpp>
@@ -78,8 +79,10 @@ class ExternalReconstructor final : public Reconstructor {
     }
     try {
       const auto mesh = verify::read_polygon_mesh(output);
-      out.mesh = static_cast<verify::TriangleMesh>(
-          verify::to_triangle_complex(mesh, /*merge_coincident=*/true));
+      verify::TriangulatedMesh triangulated =
+          verify::to_triangle_complex(mesh, /*merge_coincident=*/true);
+      out.mesh =
+          verify::TriangleMesh{std::move(triangulated.positions), std::move(triangulated.complex)};
     } catch (const InputError& e) {
       out.failure = Failure::UnreadableOutput;
       // The reader names the temporary file; the work folder is removed, so keep only the

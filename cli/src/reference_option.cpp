@@ -3,6 +3,7 @@
 
 #include "reference_option.hpp"
 #include <filesystem>
+#include <utility>
 
 #include <isopeel/core/errors.hpp>
 #include <isopeel/generators/catalog.hpp>
@@ -18,8 +19,9 @@ std::unique_ptr<const verify::ReferenceSurface> load_reference_surface(
   if (std::filesystem::is_regular_file(spec_or_file, error)) {
     verify::TriangulatedMesh mesh =
         verify::to_triangle_complex(verify::read_polygon_mesh(spec_or_file), true);
-    return std::make_unique<verify::MeshSurface>(static_cast<verify::TriangleMesh>(mesh), reach,
-                                                 spec_or_file);
+    return std::make_unique<verify::MeshSurface>(
+        verify::TriangleMesh{std::move(mesh.positions), std::move(mesh.complex)}, reach,
+        spec_or_file);
   }
   if (reach) {
     throw InputError("--reach applies to a reference mesh; " + spec_or_file +

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <isopeel/core/vector3.hpp>
 #include <isopeel/generators/mesh_defined_surface.hpp>
@@ -18,8 +19,9 @@ using namespace isopeel::vector3;
 namespace {
 
 verify::TriangleMesh read_mesh(const std::string& path) {
-  return static_cast<verify::TriangleMesh>(
-      verify::to_triangle_complex(verify::read_polygon_mesh(path), /*merge_coincident=*/true));
+  verify::TriangulatedMesh mesh =
+      verify::to_triangle_complex(verify::read_polygon_mesh(path), /*merge_coincident=*/true);
+  return {std::move(mesh.positions), std::move(mesh.complex)};  // the counts are not needed
 }
 
 verify::SurfaceTruth truth_of(const verify::TriangleMesh& mesh) {
