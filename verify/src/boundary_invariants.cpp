@@ -93,7 +93,8 @@ class Projection {
   /// orient(a, b, c) = det[b − a, c − a, d]: the signed area of the projected triangle.
   [[nodiscard]] int orient(VertexId a, VertexId b, VertexId c) const {
     const Point3 &pa = positions_[a], &pb = positions_[b], &pc = positions_[c];
-    return exact_sign([&]<class T>() -> T {
+    return exact_sign([&](auto type) {
+      using T = typename decltype(type)::type;
       const auto origin = lifted<T>(pa);
       return det(minus(lifted<T>(pb), origin), minus(lifted<T>(pc), origin), lifted<T>(d_));
     });
@@ -103,7 +104,8 @@ class Projection {
   [[nodiscard]] bool projects_to_point(VertexId a, VertexId b) const {
     const Point3 &pa = positions_[a], &pb = positions_[b];
     for (int axis = 0; axis < 3; ++axis) {
-      const int s = exact_sign([&]<class T>() -> T {
+      const int s = exact_sign([&](auto type) {
+        using T = typename decltype(type)::type;
         const auto u = minus(lifted<T>(pb), lifted<T>(pa));
         const auto d = lifted<T>(d_);
         if (axis == 0) return u.y * d.z - u.z * d.y;
@@ -121,7 +123,8 @@ class Projection {
   [[nodiscard]] bool on_segment(VertexId p, VertexId a, VertexId b) const {
     const auto projected_dot = [&](VertexId origin, VertexId x, VertexId y) {
       const Point3 &po = positions_[origin], &px = positions_[x], &py = positions_[y];
-      return exact_sign([&]<class T>() -> T {
+      return exact_sign([&](auto type) {
+        using T = typename decltype(type)::type;
         const auto o = lifted<T>(po);
         const auto u = minus(lifted<T>(px), o);
         const auto w = minus(lifted<T>(py), o);
@@ -136,7 +139,8 @@ class Projection {
   [[nodiscard]] int segment_det(VertexId a, VertexId b, VertexId c, VertexId e,
                                 bool with_direction) const {
     const Point3 &pa = positions_[a], &pb = positions_[b], &pc = positions_[c], &pe = positions_[e];
-    return exact_sign([&]<class T>() -> T {
+    return exact_sign([&](auto type) {
+      using T = typename decltype(type)::type;
       const auto a_point = lifted<T>(pa);
       const auto c_point = lifted<T>(pc);
       const auto u1 = minus(lifted<T>(pb), a_point);
@@ -150,7 +154,8 @@ class Projection {
   [[nodiscard]] int compare_parameters(VertexId a, VertexId b, const Event& first,
                                        const Event& second) const {
     const Point3 &pa = positions_[a], &pb = positions_[b];
-    const auto fraction = [&]<class T>(const Event& event, T& p, T& q) {
+    const auto fraction = [&](const Event& event, auto& p, auto& q) {
+      using T = std::remove_reference_t<decltype(p)>;
       const auto c = lifted<T>(positions_[event.c]);
       const auto e = lifted<T>(positions_[event.e]);
       const auto d = lifted<T>(d_);
@@ -158,13 +163,15 @@ class Projection {
       p = det(ce, minus(lifted<T>(pa), c), d);
       q = p - det(ce, minus(lifted<T>(pb), c), d);
     };
-    const int cross_sign = exact_sign([&]<class T>() -> T {
+    const int cross_sign = exact_sign([&](auto type) {
+      using T = typename decltype(type)::type;
       T p1, q1, p2, q2;
       fraction(first, p1, q1);
       fraction(second, p2, q2);
       return p1 * q2 - p2 * q1;
     });
-    const int denominator_sign = exact_sign([&]<class T>() -> T {
+    const int denominator_sign = exact_sign([&](auto type) {
+      using T = typename decltype(type)::type;
       T p1, q1, p2, q2;
       fraction(first, p1, q1);
       fraction(second, p2, q2);

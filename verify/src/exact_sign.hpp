@@ -104,15 +104,17 @@ T lift_integer(long x) {
 /// How many signs needed the exact evaluation (for tests and the bench; per thread).
 inline thread_local std::size_t exact_evaluations = 0;
 
-/// The exact sign (−1, 0, 1) of `expression`, a generic callable `[&]<class T>() -> T`
-/// computing one polynomial with +, − and × from lift<T> of input doubles and lift_integer<T>
-/// of small integers: Filtered first, Rational when the filter cannot decide.
+/// The exact sign (−1, 0, 1) of `expression`, a generic callable `[&](auto type)` that, with
+/// T = decltype(type)::type (given as std::type_identity<T>), returns a T computing one polynomial
+/// with +, − and × from lift<T> of input doubles and lift_integer<T> of small integers: Filtered
+/// first, Rational when the filter cannot decide.
 template <class Expression>
 int exact_sign(const Expression& expression) {
-  const Filtered filtered = expression.template operator()<Filtered>();
+  // A type tag rather than a template lambda: cppcheck 2.10 cannot parse `[&]<class T>()`.
+  const Filtered filtered = expression(std::type_identity<Filtered>{});
   if (filtered.decided()) return filtered.sign();
   ++exact_evaluations;
-  const Rational exact = expression.template operator()<Rational>();
+  const Rational exact = expression(std::type_identity<Rational>{});
   return exact > 0 ? 1 : (exact < 0 ? -1 : 0);
 }
 
