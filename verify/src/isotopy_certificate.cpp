@@ -293,8 +293,10 @@ class Certifier {
 };
 
 /// (iv): each boundary loop of M near ∂Σ and going once around one curve, a bijection.
+/// `nearest[v]` is sigma.nearest(π(v)) for every boundary vertex v of M.
 bool boundary_goes_once_around(Certifier& certifier, IsotopyCertificate& c,
-                               const TriangleMesh& mesh, const std::vector<SurfaceFoot>& feet,
+                               const TriangleMesh& mesh,
+                               const std::vector<BoundaryCurves::Nearest>& nearest,
                                const BoundaryCurves& sigma, double net_tolerance) {
   const std::vector<BoundaryLoop> loops = boundary_loops(mesh.complex);
   if (loops.size() != sigma.curves.size()) {
@@ -308,9 +310,9 @@ bool boundary_goes_once_around(Certifier& certifier, IsotopyCertificate& c,
     const std::string name = "boundary loop " + std::to_string(l) + " (from vertex " +
                              std::to_string(vertices.front()) + ")";
     double turns = 0.0;
-    BoundaryCurves::Nearest previous = sigma.nearest(feet[vertices.back()].point);
+    BoundaryCurves::Nearest previous = nearest[vertices.back()];
     for (VertexId v : vertices) {
-      const BoundaryCurves::Nearest here = sigma.nearest(feet[v].point);
+      const BoundaryCurves::Nearest& here = nearest[v];
       if (here.distance > c.collar_width + net_tolerance) {
         return certifier.fail(
             c, 4,
@@ -347,12 +349,12 @@ bool boundary_goes_once_around(Certifier& certifier, IsotopyCertificate& c,
 /// whose ends both project within the collar (a hole of M far from ∂Σ adds nothing: its
 /// missing area must then show in (iii)).
 double collar_strip_area(const std::vector<BoundaryEdge>& boundary_edges,
-                         const std::vector<SurfaceFoot>& feet, const BoundaryCurves& sigma,
-                         double collar) {
+                         const std::vector<SurfaceFoot>& feet,
+                         const std::vector<BoundaryCurves::Nearest>& nearest, double collar) {
   double area = 0.0;
   for (const auto& [u, v, face] : boundary_edges) {
-    const double du = sigma.nearest(feet[u].point).distance;
-    const double dv = sigma.nearest(feet[v].point).distance;
+    const double du = nearest[u].distance;
+    const double dv = nearest[v].distance;
     if (du <= collar && dv <= collar) {
       area += 0.5 * (du + dv) * distance(feet[u].point, feet[v].point);
     }
@@ -386,15 +388,16 @@ std::string to_string(CertificateStatus status) {
 
 IsotopyCertificate certify_isotopy(const TriangleMesh& mesh, const ReferenceSurface& surface,
                                    const IsotopyCertificateOptions& options) {
-  if (mesh.complex.triangles.empty()) return certify_isotopy(mesh, surface, {}, {}, options);
+  if (mesh.complex.triangles.empty()) return certify_isotopy(mesh, surface, {}, {}, {}, options);
   const std::vector<SurfaceFoot> feet = vertex_feet(mesh, surface);
   const DistanceBound bound = distance_to_surface(mesh, surface, feet, options.distance);
-  return certify_isotopy(mesh, surface, feet, bound, options);
+  return certify_isotopy(mesh, surface, feet, bound, surface.reference_mesh(options.net_resolution),
+                         options);
 }
 
 IsotopyCertificate certify_isotopy(const TriangleMesh& mesh, const ReferenceSurface& surface,
                                    const std::vector<SurfaceFoot>& feet,
-                                   const DistanceBound& to_surface,
+                                   const DistanceBound& to_surface, const TriangleMesh& net,
                                    const IsotopyCertificateOptions& options) {
   IsotopyCertificate c;
   c.failure = not_applicable_reason(mesh);
@@ -420,8 +423,14 @@ IsotopyCertificate certify_isotopy(const TriangleMesh& mesh, const ReferenceSurf
     longest_boundary_edge =
         std::max(longest_boundary_edge, distance(mesh.positions[e.low], mesh.positions[e.high]));
   }
-  const TriangleMesh net = surface.reference_mesh(options.net_resolution);
   const BoundaryCurves sigma(net);
+  // Where each boundary vertex of M projects on ∂Σ: searched once, used by (iii) and (iv).
+  std::vector<BoundaryCurves::Nearest> nearest(mesh.positions.size());
+  if (!sigma.curves.empty()) {
+    for (std::size_t v = 0; v < boundary.size(); ++v) {
+      if (boundary[v]) nearest[v] = sigma.nearest(feet[v].point);
+    }
+  }
   c.collar_width =
       options.collar_width.value_or(std::min(0.25 * c.reach, 2.0 * longest_boundary_edge));
   double net_edge = 0.0;
@@ -432,10 +441,10 @@ IsotopyCertificate certify_isotopy(const TriangleMesh& mesh, const ReferenceSurf
   // quarter of the longest net edge is the documented allowance for its chords.
   const double curve_tolerance = surface.reference_mesh_is_surface() ? 0.0 : 0.25 * net_edge;
   c.collar_area =
-      collar_strip_area(boundary_edge_list, feet, sigma, c.collar_width + curve_tolerance);
+      collar_strip_area(boundary_edge_list, feet, nearest, c.collar_width + curve_tolerance);
   if (!certifier.immersed(c) || !certifier.coherent(c, records) ||
       !certifier.fans_wind_once(c, boundary) || !certifier.degree_one(c) ||
-      !boundary_goes_once_around(certifier, c, mesh, feet, sigma, curve_tolerance)) {
+      !boundary_goes_once_around(certifier, c, mesh, nearest, sigma, curve_tolerance)) {
     return c;
   }
   c.status = CertificateStatus::Certified;

@@ -20,9 +20,10 @@ ReferenceComparison compare_to_reference(const TriangleMesh& mesh, const Referen
     return result;
   }
   const std::vector<SurfaceFoot> feet = vertex_feet(mesh, surface);
+  const TriangleMesh net = surface.reference_mesh(options.net_resolution);  // built once
   result.to_reference = distance_to_surface(mesh, surface, feet, options.distance);
-  result.from_reference = distance_from_surface(surface, mesh, options.net_resolution);
-  result.certificate = certify_isotopy(mesh, surface, feet, result.to_reference, options);
+  result.from_reference = distance_from_surface(surface, mesh, net);
+  result.certificate = certify_isotopy(mesh, surface, feet, result.to_reference, net, options);
   return result;
 }
 

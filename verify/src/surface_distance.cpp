@@ -105,8 +105,7 @@ DistanceBound distance_to_surface(const TriangleMesh& mesh, const ReferenceSurfa
 }
 
 DistanceBound distance_from_surface(const ReferenceSurface& surface, const TriangleMesh& mesh,
-                                    std::size_t net_resolution) {
-  const TriangleMesh net = surface.reference_mesh(net_resolution);
+                                    const TriangleMesh& net) {
   const TriangleIndex index(mesh);
   DistanceBound result;
   std::vector<bool> used(net.positions.size(), false);

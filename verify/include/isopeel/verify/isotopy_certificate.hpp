@@ -77,13 +77,15 @@ struct IsotopyCertificate {
                                                  const ReferenceSurface& surface,
                                                  const IsotopyCertificateOptions& options = {});
 
-/// As above with the vertices' feet and the bound (i) computed by the caller (who also
-/// reports them): \pre feet = vertex_feet(mesh, surface), to_surface =
-/// distance_to_surface(mesh, surface, feet, options.distance).
+/// As above with the vertices' feet, the bound (i) and Σ's reference mesh computed by the
+/// caller (who also reports or reuses them): \pre feet = vertex_feet(mesh, surface),
+/// to_surface = distance_to_surface(mesh, surface, feet, options.distance),
+/// net = surface.reference_mesh(options.net_resolution).
 [[nodiscard]] IsotopyCertificate certify_isotopy(const TriangleMesh& mesh,
                                                  const ReferenceSurface& surface,
                                                  const std::vector<SurfaceFoot>& feet,
                                                  const DistanceBound& to_surface,
+                                                 const TriangleMesh& net,
                                                  const IsotopyCertificateOptions& options);
 
 /// {"status", "failed_condition", "failure", "distance_to_surface", "reach", "reach_proven",

@@ -58,16 +58,16 @@ struct DistanceToSurfaceOptions {
                                                 const std::vector<SurfaceFoot>& feet,
                                                 const DistanceToSurfaceOptions& options = {});
 
-/// sup over x ∈ Σ of d(x, M). The net is Σ's reference_mesh(net_resolution): its vertices lie
-/// on Σ, so the largest of their exact distances to M (TriangleIndex) is `lower`; every
-/// x ∈ Σ lies within δ = h + max_T ℓ(T)/√3 of a net vertex, h the distance from Σ to the net
+/// sup over x ∈ Σ of d(x, M). The net is Σ's reference mesh (`net` = reference_mesh(r)): its
+/// vertices lie on Σ, so the largest of their exact distances to M (TriangleIndex) is `lower`;
+/// every x ∈ Σ lies within δ = h + max_T ℓ(T)/√3 of a net vertex, h the distance from Σ to the net
 /// mesh, so upper = lower + δ. h is 0 when Σ is a mesh (MeshSurface); for a smooth Σ it is
 /// bounded by distance_to_surface(net mesh, Σ).upper, valid when π maps the net mesh onto Σ
 /// (true of the catalogue meshes by construction: docs/isotopy.md). \pre M has a triangle.
 /// Complexity: O(F log F + N log F) for N net vertices.
 [[nodiscard]] DistanceBound distance_from_surface(const ReferenceSurface& surface,
                                                   const TriangleMesh& mesh,
-                                                  std::size_t net_resolution);
+                                                  const TriangleMesh& net);
 
 /// {"lower", "upper", "evaluations"}.
 [[nodiscard]] nlohmann::json to_json(const DistanceBound& bound);
